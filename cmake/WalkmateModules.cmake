@@ -1,0 +1,56 @@
+# walkmate_add_module(<name> [USES <module>...] [DEPS <imported target>...])
+#   Builds src/<name>/*.cpp into the object library walkmate_<name>. Public headers live in
+#   include/walkmate/<name>/, internals stay in src/ (included as "<name>/file.hpp").
+set(WALKMATE_MODULES "" CACHE INTERNAL "")
+function(walkmate_add_module name)
+  cmake_parse_arguments(ARG "" "" "USES;DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  set(target walkmate_${name})
+  add_library(${target} OBJECT ${sources})
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${target} PRIVATE WALKMATE_BUILDING_LIBRARY)
+  target_link_libraries(${target} PRIVATE walkmate_warnings)
+  foreach(use IN LISTS ARG_USES)
+    target_link_libraries(${target} PUBLIC walkmate_${use})
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${ARG_DEPS})
+  set_property(TARGET ${target} PROPERTY WALKMATE_USES ${ARG_USES})
+  set(WALKMATE_MODULES ${WALKMATE_MODULES} ${name} CACHE INTERNAL "")
+endfunction()
+
+# All modules a module needs, itself included, in link order (used by tests).
+function(walkmate_module_closure out)
+  set(result "")
+  set(todo ${ARGN})
+  while(todo)
+    list(POP_FRONT todo m)
+    if(NOT m IN_LIST result)
+      list(APPEND result ${m})
+      get_property(uses TARGET walkmate_${m} PROPERTY WALKMATE_USES)
+      list(APPEND todo ${uses})
+    endif()
+  endwhile()
+  set(${out} ${result} PARENT_SCOPE)
+endfunction()
+
+# walkmate_add_test(<name> MODULES <module>... [SOURCES <files>] [LABELS <labels>])
+#   A gtest executable linking the object files of the modules it tests (and what they use), so
+#   it can also test internals in src/. Each TEST() becomes its own CTest test.
+function(walkmate_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "MODULES;SOURCES;LABELS" ${ARGN})
+  walkmate_module_closure(mods ${ARG_MODULES})
+  add_executable(${name} ${ARG_SOURCES})
+  foreach(m IN LISTS mods)
+    target_link_libraries(${name} PRIVATE walkmate_${m})
+  endforeach()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE walkmate_warnings GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    WALKMATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WALKMATE_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+endfunction()

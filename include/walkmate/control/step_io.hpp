@@ -1,0 +1,61 @@
+#pragma once
+// Inputs and outputs of the real-time control step (after Ruckig's input/output parameters and
+// Nav2's collision monitor): plain structs, fixed capacity, every input stamped per source.
+#include <cstdint>
+
+#include "walkmate/core/geometry.hpp"
+#include "walkmate/core/sensor_data.hpp"
+#include "walkmate/core/stamped.hpp"
+#include "walkmate/core/status.hpp"
+
+namespace walkmate {
+
+struct StepInput {
+  double now = 0.0;                      ///< controller clock (s); must increase step to step
+  Stamped<Pose2> map_T_base;             ///< the base's pose in the map frame (localisation)
+  Stamped<Twist2> base_velocity;         ///< measured base velocity, base frame (odometry)
+  SensorFrame sensors;                   ///< lasers, sonars, bumpers, infrared, touch
+  Stamped<JointSignals> joints;          ///< the joints that carry the push, and the knee's heat
+  Stamped<PersonObservation> person;     ///< follow mode: an external tracker's person (optional)
+};
+
+/// Which hard constraint shaped the command (the tightest one, when several were active).
+enum class ActiveConstraint : std::uint8_t {
+  none = 0,
+  speed,              ///< |v| <= max_speed (or a guard's reduced limit)
+  acceleration,       ///< |u - u_prev| <= max_accel * dt
+  obstacle_direction, ///< motion toward the nearest obstacle <= R_c(d) times the person's
+  clearance,          ///< predicted clearance over the horizon >= stop distance
+  backward,           ///< backward motion is switched off
+  lateral,            ///< lateral motion is replaced by turning
+  stop,               ///< the command is a (decelerating) stop
+};
+const char* to_string(ActiveConstraint c) noexcept;
+
+/// What was used when the solver's answer could not be trusted.
+enum class Fallback : std::uint8_t {
+  none = 0,     ///< the solver's answer met every constraint
+  projection,   ///< the solver failed or violated a constraint; an exact projection was used
+  safe_stop,    ///< no admissible command; decelerating at the limit
+};
+const char* to_string(Fallback f) noexcept;
+
+struct StepOutput {
+  Twist2 command;                ///< base frame; always within every limit
+  Status status = Status::not_configured;
+  // --- diagnostics a clinician or an engineer wants --------------------------------------------
+  double compliance = 1.0;       ///< R_c(d) used this cycle
+  double clearance_m = 0.0;      ///< d: distance from the footprint to the nearest obstacle
+  Vec2 obstacle_direction;       ///< unit vector (base frame) toward the nearest obstacle
+  Twist2 intent;                 ///< the person's intended motion u_h (or the follow target's)
+  double intent_confidence = 0.0;
+  double push_force_n = 0.0;     ///< estimated push magnitude (N), 0 in follow mode
+  Twist2 corridor_suggestion;    ///< u_c, the corridor's suggested motion
+  bool corridor_valid = false;
+  ActiveConstraint active_constraint = ActiveConstraint::none;
+  Fallback fallback = Fallback::none;
+  int solver_evaluations = 0;
+  double step_duration_s = 0.0;  ///< wall-clock time of this step
+};
+
+}  // namespace walkmate

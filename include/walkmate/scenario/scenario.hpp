@@ -1,0 +1,111 @@
+#pragma once
+// A corridor-benchmark scenario, as specified in the scenario contract (spec/scenarios.md v1):
+// the building, the start, the mode, where the simulated person wants to go and who that person
+// is, the obstacles that are in the world but not in the robot's map, limits and injected faults.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walkmate/core/geometry.hpp"
+
+namespace walkmate {
+
+enum class Mode { assisted, non_assisted, follow };
+enum class UserProfile { steady, fatigue, tremor, hemiplegic, heavy_leaner, crutch };
+enum class Contact { back, front_shoulders, neck };
+
+const char* to_string(Mode m) noexcept;
+const char* to_string(UserProfile p) noexcept;
+const char* to_string(Contact c) noexcept;
+
+/// A recorded walk to replay (ETH/UCY format: tab-separated "frame id x y").
+struct TrackSpec {
+  std::string file;          ///< as written in the scenario
+  std::string path;          ///< resolved against the scenario's folder
+  long long id = 0;          ///< pedestrian id in that file
+  double frame_dt = 0.04;    ///< seconds per frame number (0.4 s per 10 frames)
+  double time_scale = 1.0;   ///< recorded time is multiplied by this (2.0 = half speed)
+  Pose2 transform{};         ///< recorded (x, y) rotated by yaw, then shifted
+};
+
+struct UserSpec {
+  UserProfile profile = UserProfile::steady;
+  double force_scale = 1.0;            ///< multiplies the profile's push force
+  std::optional<double> speed;         ///< preferred speed (m/s); profile default when absent
+  Contact contact = Contact::back;
+  std::optional<Vec2> start;           ///< follow mode: where the person starts
+  std::optional<TrackSpec> track;      ///< follow mode: replay a recorded walk
+};
+
+struct TimedWaypoint {
+  double x = 0.0, y = 0.0, t = 0.0;
+};
+
+struct ObstacleSpec {
+  enum class Type { box, cylinder, moving };
+  Type type = Type::box;
+  Pose2 pose{};                         ///< box/cylinder centre (yaw used by boxes)
+  double size_x = 0.0, size_y = 0.0;    ///< box extents (m)
+  double radius = 0.0;                  ///< cylinder and moving obstacle radius (m)
+  std::vector<TimedWaypoint> waypoints; ///< moving: piecewise linear in time, holds at the ends
+};
+
+struct LimitsSpec {
+  double max_speed = 0.35;  ///< m/s, the clinical trial's
+  double max_accel = 0.3;   ///< m/s^2
+};
+
+struct FaultSpec {
+  enum class Kind { dropout, stale, noise, ghost, freeze };
+  std::string sensor;  ///< laser_front | laser_left | laser_right | sonar_front | sonar_back | ...
+  double from = 0.0, to = 0.0;
+  Kind kind = Kind::dropout;
+};
+
+struct ExpectSpec {
+  std::optional<bool> success;
+  std::optional<long long> collisions;
+  std::optional<double> min_clearance_m;  ///< extension: at least this much true clearance
+  std::optional<double> min_agreement;    ///< extension: at least this mean agreement
+  std::optional<double> max_time_s;       ///< extension: reached the goal within this time
+};
+
+struct Scenario {
+  int version = 1;
+  std::string name;
+  std::string file;        ///< the scenario file's path, as given
+  std::string map;         ///< as written
+  std::string map_path;    ///< resolved against the scenario's folder
+  Pose2 start{};
+  Mode mode = Mode::assisted;
+  std::vector<Vec2> route;
+  double goal_tolerance = 0.5;
+  double duration = 180.0;
+  std::uint64_t seed = 0;
+  UserSpec user;
+  std::vector<ObstacleSpec> obstacles;
+  LimitsSpec limits;
+  std::vector<FaultSpec> faults;
+  ExpectSpec expect;
+};
+
+/// The sensor names a fault may name.
+const std::vector<std::string>& fault_sensor_names();
+
+/// Reads and checks a scenario file. Throws InputError naming the file, key, value and reason.
+/// Checks the form of every field, not the referenced files (see validate_scenario).
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& path);
+
+/// Everything load_scenario() checks, plus the referenced files: the map loads and the start
+/// and route lie inside it, the start is not inside a wall, a replayed track exists and holds
+/// the pedestrian id. Returns the problems found (empty: valid); never throws.
+std::vector<std::string> validate_scenario(const std::string& path);
+
+/// Scenario files named by paths: files as given, folders searched recursively for *.yaml,
+/// sorted. A path that does not exist is reported in missing.
+std::vector<std::string> find_scenario_files(const std::vector<std::string>& paths,
+                                             std::vector<std::string>* missing = nullptr);
+
+}  // namespace walkmate

@@ -1,0 +1,28 @@
+#include "walkmate/control/step_io.hpp"
+
+namespace walkmate {
+
+const char* to_string(ActiveConstraint c) noexcept {
+  switch (c) {
+    case ActiveConstraint::none: return "none";
+    case ActiveConstraint::speed: return "speed";
+    case ActiveConstraint::acceleration: return "acceleration";
+    case ActiveConstraint::obstacle_direction: return "obstacle_direction";
+    case ActiveConstraint::clearance: return "clearance";
+    case ActiveConstraint::backward: return "backward";
+    case ActiveConstraint::lateral: return "lateral";
+    case ActiveConstraint::stop: return "stop";
+  }
+  return "?";
+}
+
+const char* to_string(Fallback f) noexcept {
+  switch (f) {
+    case Fallback::none: return "none";
+    case Fallback::projection: return "projection";
+    case Fallback::safe_stop: return "safe_stop";
+  }
+  return "?";
+}
+
+}  // namespace walkmate

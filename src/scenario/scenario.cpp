@@ -1,0 +1,306 @@
+#include "walkmate/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "core/yaml_fields.hpp"
+#include "walkmate/core/error.hpp"
+#include "walkmate/map/occupancy_grid.hpp"
+#include "walkmate/scenario/pedestrian_tracks.hpp"
+
+namespace walkmate {
+
+namespace fs = std::filesystem;
+
+const char* to_string(Mode m) noexcept {
+  switch (m) {
+    case Mode::assisted: return "assisted";
+    case Mode::non_assisted: return "non_assisted";
+    case Mode::follow: return "follow";
+  }
+  return "?";
+}
+
+const char* to_string(UserProfile p) noexcept {
+  switch (p) {
+    case UserProfile::steady: return "steady";
+    case UserProfile::fatigue: return "fatigue";
+    case UserProfile::tremor: return "tremor";
+    case UserProfile::hemiplegic: return "hemiplegic";
+    case UserProfile::heavy_leaner: return "heavy_leaner";
+    case UserProfile::crutch: return "crutch";
+  }
+  return "?";
+}
+
+const char* to_string(Contact c) noexcept {
+  switch (c) {
+    case Contact::back: return "back";
+    case Contact::front_shoulders: return "front_shoulders";
+    case Contact::neck: return "neck";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& fault_sensor_names() {
+  static const std::vector<std::string> names = {
+      "laser_front", "laser_left",    "laser_right", "sonar_front", "sonar_back", "infrared_left",
+      "infrared_right", "bumpers",     "joints",      "odometry",    "touch",      "person"};
+  return names;
+}
+
+namespace {
+
+std::string resolve(const std::string& scenario_path, const std::string& relative) {
+  fs::path p(relative);
+  if (p.is_relative()) p = fs::path(scenario_path).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+Pose2 read_pose(const yaml::Fields& f, bool yaw_required) {
+  Pose2 p{f.number("x"), f.number("y"), yaw_required ? f.number("yaw") : f.number("yaw", 0.0)};
+  f.finish();
+  return p;
+}
+
+Vec2 read_point(const yaml::Fields& f) {
+  Vec2 p{f.number("x"), f.number("y")};
+  f.finish();
+  return p;
+}
+
+TrackSpec read_track(const yaml::Fields& f, const std::string& scenario_path) {
+  TrackSpec t;
+  t.file = f.text("file");
+  t.path = resolve(scenario_path, t.file);
+  t.id = f.integer("id");
+  t.frame_dt = f.number_in("frame_dt", 0.04, 1e-6, 10.0);
+  t.time_scale = f.number_in("time_scale", 1.0, 1e-3, 1000.0);
+  if (auto tf = f.optional_map("transform")) t.transform = read_pose(*tf, false);
+  f.finish();
+  return t;
+}
+
+UserSpec read_user(const yaml::Fields& f, const std::string& scenario_path) {
+  UserSpec u;
+  const std::string profile =
+      f.choice("profile", "steady", {"steady", "fatigue", "tremor", "hemiplegic", "heavy_leaner", "crutch"});
+  static const std::pair<const char*, UserProfile> kProfiles[] = {
+      {"steady", UserProfile::steady},         {"fatigue", UserProfile::fatigue},
+      {"tremor", UserProfile::tremor},         {"hemiplegic", UserProfile::hemiplegic},
+      {"heavy_leaner", UserProfile::heavy_leaner}, {"crutch", UserProfile::crutch}};
+  for (const auto& [name, value] : kProfiles) {
+    if (profile == name) u.profile = value;
+  }
+  u.force_scale = f.number_in("force_scale", 1.0, 0.01, 10.0);
+  if (f.has("speed")) u.speed = f.number_in("speed", 0.01, 2.0);
+  const std::string contact = f.choice("contact", "back", {"back", "front_shoulders", "neck"});
+  u.contact = contact == "back" ? Contact::back : contact == "neck" ? Contact::neck : Contact::front_shoulders;
+  if (auto s = f.optional_map("start")) u.start = read_point(*s);
+  if (auto t = f.optional_map("track")) u.track = read_track(*t, scenario_path);
+  f.finish();
+  return u;
+}
+
+ObstacleSpec read_obstacle(const yaml::Fields& f) {
+  ObstacleSpec o;
+  const std::string type = f.choice("type", {"box", "cylinder", "moving"});
+  if (type == "box") {
+    o.type = ObstacleSpec::Type::box;
+    o.pose = Pose2{f.number("x"), f.number("y"), f.number("yaw", 0.0)};
+    o.size_x = f.number_in("size_x", 1e-3, 100.0);
+    o.size_y = f.number_in("size_y", 1e-3, 100.0);
+  } else if (type == "cylinder") {
+    o.type = ObstacleSpec::Type::cylinder;
+    o.pose = Pose2{f.number("x"), f.number("y"), 0.0};
+    o.radius = f.number_in("radius", 1e-3, 50.0);
+  } else {
+    o.type = ObstacleSpec::Type::moving;
+    o.radius = f.number_in("radius", 0.25, 1e-3, 10.0);
+    const std::vector<yaml::Fields> wps = f.maps("waypoints");
+    if (wps.empty()) f.fail("waypoints", "", "a moving obstacle needs at least one waypoint {x, y, t}");
+    for (const yaml::Fields& w : wps) {
+      TimedWaypoint p{w.number("x"), w.number("y"), w.number("t")};
+      w.finish();
+      if (!o.waypoints.empty() && p.t <= o.waypoints.back().t) {
+        w.fail("t", std::to_string(p.t), "waypoint times must increase");
+      }
+      o.waypoints.push_back(p);
+    }
+    o.pose = Pose2{o.waypoints.front().x, o.waypoints.front().y, 0.0};
+  }
+  f.finish();
+  return o;
+}
+
+FaultSpec read_fault(const yaml::Fields& f) {
+  FaultSpec fault;
+  fault.sensor = f.text("sensor");
+  const auto& names = fault_sensor_names();
+  if (std::find(names.begin(), names.end(), fault.sensor) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : " | ") + n;
+    f.fail("sensor", fault.sensor, "unknown sensor; expected one of: " + list);
+  }
+  fault.from = f.number_in("from", 0.0, 1e9);
+  fault.to = f.number_in("to", 0.0, 1e9);
+  if (fault.to < fault.from) f.fail("to", std::to_string(fault.to), "must not be before 'from'");
+  const std::string kind = f.choice("kind", {"dropout", "stale", "noise", "ghost", "freeze"});
+  fault.kind = kind == "dropout" ? FaultSpec::Kind::dropout
+               : kind == "stale" ? FaultSpec::Kind::stale
+               : kind == "noise" ? FaultSpec::Kind::noise
+               : kind == "ghost" ? FaultSpec::Kind::ghost
+                                 : FaultSpec::Kind::freeze;
+  f.finish();
+  return fault;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& path) {
+  const YAML::Node root = yaml::load_string(yaml_text, path);
+  const yaml::Fields f(root, path);
+  Scenario s;
+  s.file = path;
+  s.version = static_cast<int>(f.integer("version"));
+  if (s.version != 1) f.fail("version", std::to_string(s.version), "unsupported version (this reader knows 1)");
+  s.name = f.text("name");
+  if (s.name.empty()) f.fail("name", "", "must not be empty");
+  s.map = f.text("map");
+  s.map_path = resolve(path, s.map);
+  s.start = read_pose(f.map("start"), false);
+  const std::string mode = f.choice("mode", {"assisted", "non_assisted", "follow"});
+  s.mode = mode == "assisted" ? Mode::assisted : mode == "follow" ? Mode::follow : Mode::non_assisted;
+  for (const yaml::Fields& p : f.maps("route")) s.route.push_back(read_point(p));
+  s.goal_tolerance = f.number_in("goal_tolerance", 0.5, 0.01, 100.0);
+  s.duration = f.number_in("duration", 180.0, 0.1, 7.0 * 24 * 3600);
+  s.seed = static_cast<std::uint64_t>(f.integer_in("seed", 0, 0, (1LL << 53)));
+  if (auto u = f.optional_map("user")) s.user = read_user(*u, path);
+  for (const yaml::Fields& o : f.maps("obstacles")) s.obstacles.push_back(read_obstacle(o));
+  if (auto l = f.optional_map("limits")) {
+    s.limits.max_speed = l->number_in("max_speed", 0.35, 0.01, 0.83);
+    s.limits.max_accel = l->number_in("max_accel", 0.3, 0.01, 3.0);
+    l->finish();
+  }
+  for (const yaml::Fields& fault : f.maps("faults")) s.faults.push_back(read_fault(fault));
+  if (auto e = f.optional_map("expect")) {
+    if (e->has("success")) s.expect.success = e->flag("success", true);
+    if (e->has("collisions")) s.expect.collisions = e->integer_in("collisions", 0, 0, 1000000);
+    s.expect.min_clearance_m = e->optional_number("min_clearance_m");
+    s.expect.min_agreement = e->optional_number("min_agreement");
+    s.expect.max_time_s = e->optional_number("max_time_s");
+    e->finish();
+  }
+  f.finish();
+
+  if (s.route.empty() && !s.user.track) {
+    f.fail("route", "", "is required (a list of {x, y}) unless user.track gives a recorded walk");
+  }
+  if (s.user.track && s.mode != Mode::follow) {
+    f.fail("user.track", "", "a recorded track is only for follow mode (mode: follow)");
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "", fs::exists(path) ? "cannot read the scenario file" : "no such scenario file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_scenario(text, path);
+}
+
+namespace {
+void check_octomap_header(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string first;
+  std::getline(in, first);
+  if (first.rfind("# Octomap OcTree", 0) != 0) {
+    throw InputError(file, "header", first.substr(0, 40), "not an OctoMap file (expected '# Octomap OcTree ...')");
+  }
+}
+}  // namespace
+
+std::vector<std::string> validate_scenario(const std::string& path) {
+  std::vector<std::string> problems;
+  Scenario s;
+  try {
+    s = load_scenario(path);
+  } catch (const InputError& e) {
+    problems.push_back(e.what());
+    return problems;
+  } catch (const std::exception& e) {
+    problems.push_back(path + ": " + e.what());
+    return problems;
+  }
+  try {
+    if (!fs::exists(s.map_path)) {
+      throw InputError(path, "map", s.map, "the map file " + s.map_path + " does not exist");
+    }
+    const std::string ext = fs::path(s.map_path).extension().string();
+    if (ext == ".yaml" || ext == ".yml") {
+      const OccupancyGrid grid = load_map_server(s.map_path);
+      int c = 0, r = 0;
+      if (!grid.world_to_cell(s.start.position(), c, r)) {
+        throw InputError(path, "start", std::to_string(s.start.x) + ", " + std::to_string(s.start.y),
+                         "lies outside the map " + s.map);
+      }
+      if (grid.at(c, r) == Cell::occupied) {
+        throw InputError(path, "start", std::to_string(s.start.x) + ", " + std::to_string(s.start.y),
+                         "lies in an occupied cell of the map " + s.map);
+      }
+      for (std::size_t i = 0; i < s.route.size(); ++i) {
+        if (!grid.world_to_cell(s.route[i], c, r)) {
+          throw InputError(path, "route[" + std::to_string(i) + "]",
+                           std::to_string(s.route[i].x) + ", " + std::to_string(s.route[i].y),
+                           "lies outside the map " + s.map);
+        }
+      }
+    } else if (ext == ".bt" || ext == ".ot") {
+      check_octomap_header(s.map_path);
+    } else {
+      throw InputError(path, "map", s.map, "unknown map format (expected a map_server .yaml or an OctoMap .bt/.ot)");
+    }
+    if (s.user.track) {
+      const PedestrianTracks tracks = load_pedestrian_tracks(s.user.track->path);
+      const auto it = tracks.by_id.find(s.user.track->id);
+      if (it == tracks.by_id.end()) {
+        throw InputError(path, "user.track.id", std::to_string(s.user.track->id),
+                         "no pedestrian with this id in " + s.user.track->file);
+      }
+      if (it->second.size() < 2) {
+        throw InputError(path, "user.track.id", std::to_string(s.user.track->id),
+                         "the recorded track has fewer than 2 samples");
+      }
+    }
+  } catch (const InputError& e) {
+    problems.push_back(e.what());
+  } catch (const std::exception& e) {
+    problems.push_back(path + ": " + e.what());
+  }
+  return problems;
+}
+
+std::vector<std::string> find_scenario_files(const std::vector<std::string>& paths, std::vector<std::string>* missing) {
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<std::string> found;
+      for (auto it = fs::recursive_directory_iterator(p, ec); !ec && it != fs::recursive_directory_iterator();
+           it.increment(ec)) {
+        const std::string ext = it->path().extension().string();
+        if (it->is_regular_file() && (ext == ".yaml" || ext == ".yml")) found.push_back(it->path().string());
+      }
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (fs::exists(p, ec)) {
+      files.push_back(p);
+    } else if (missing) {
+      missing->push_back(p);
+    }
+  }
+  return files;
+}
+
+}  // namespace walkmate

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# walkmate_add_module_tests(<module> [MODULES <more modules>] [TIMEOUT s] [LABELS ...])
+#   tests/<module>/*.cpp -> executable test_<module>, one CTest test per TEST().
+function(walkmate_add_module_tests module)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "MODULES;LABELS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
+  if(NOT sources)
+    return()
+  endif()
+  walkmate_add_test(test_${module} MODULES ${module} ${ARG_MODULES} SOURCES ${sources}
+    TIMEOUT ${ARG_TIMEOUT} LABELS ${module} ${ARG_LABELS})
+endfunction()
+
+walkmate_add_module_tests(core)
+walkmate_add_module_tests(map)
+walkmate_add_module_tests(scenario)
+walkmate_add_module_tests(control)
+# <- further module test suites go here
+
+# Packaging: install into a scratch prefix, then build a tiny consumer with find_package(walkmate).
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND} -DWALKMATE_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600 LABELS packaging)
