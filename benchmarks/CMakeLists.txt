@@ -1,0 +1,30 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(benchmark REQUIRED)
+
+# walkmate-bench: the corridor benchmark CLI (spec/scenarios.md). One file per subcommand in
+# bench/ (cmd_<name>.cpp registers itself in main.cpp); the logic lives in the library.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+add_executable(walkmate-bench ${bench_sources})
+target_link_libraries(walkmate-bench PRIVATE walkmate::walkmate walkmate_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(walkmate-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(walkmate-bench PRIVATE WALKMATE_VERSION="${PROJECT_VERSION}"
+  WALKMATE_DEFAULT_SUITE="${PROJECT_SOURCE_DIR}/maps/scenarios")
+install(TARGETS walkmate-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# walkmate_add_micro_benchmark(<name> MODULES <module>... SOURCES <files>)
+#   A Google Benchmark executable over the object files of the modules it measures.
+function(walkmate_add_micro_benchmark name)
+  cmake_parse_arguments(ARG "" "" "MODULES;SOURCES" ${ARGN})
+  walkmate_module_closure(mods ${ARG_MODULES})
+  add_executable(${name} ${ARG_SOURCES})
+  foreach(m IN LISTS mods)
+    target_link_libraries(${name} PRIVATE walkmate_${m})
+  endforeach()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE walkmate_warnings benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(${name} PRIVATE WALKMATE_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+endfunction()
+
+walkmate_add_micro_benchmark(bench_compliance MODULES core SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_compliance.cpp)
+# <- further micro benchmarks go here
