@@ -42,10 +42,12 @@ add_subdirectory(src)
 
 if(WALKMATE_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
 endif()
 if(WALKMATE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(WALKMATE_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()
 
 include(WalkmateInstall)

@@ -12,7 +12,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/walkmate DESTINATION ${CMAKE_INS
 install(EXPORT walkmateTargets NAMESPACE walkmate:: DESTINATION ${WALKMATE_CMAKE_DIR})
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/walkmateConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/walkmateConfig.cmake INSTALL_DESTINATION ${WALKMATE_CMAKE_DIR})
+  ${PROJECT_BINARY_DIR}/walkmateConfig.cmake INSTALL_DESTINATION ${WALKMATE_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/walkmateConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/walkmateConfig.cmake ${PROJECT_BINARY_DIR}/walkmateConfigVersion.cmake

@@ -3,6 +3,10 @@ walkmate_add_module(core DEPS yaml-cpp Eigen3::Eigen)
 walkmate_add_module(map USES core)
 walkmate_add_module(scenario USES core map)
 walkmate_add_module(control USES core)
+walkmate_add_module(follow USES core DEPS Eigen3::Eigen)
+walkmate_add_module(clearance USES core map DEPS fcl octomap octomath)
+walkmate_add_module(blending USES core control DEPS NLopt::nlopt)
+walkmate_add_module(safety USES core control)
 # <- further modules go here, bottom-up (a module may only USE modules listed above it)
 
 # The installed library: every module's objects in one shared library.

@@ -17,6 +17,9 @@ walkmate_add_module_tests(core)
 walkmate_add_module_tests(map)
 walkmate_add_module_tests(scenario)
 walkmate_add_module_tests(control)
+walkmate_add_module_tests(clearance)
+walkmate_add_module_tests(blending TIMEOUT 900)
+walkmate_add_module_tests(safety)
 # <- further module test suites go here
 
 # Packaging: install into a scratch prefix, then build a tiny consumer with find_package(walkmate).
@@ -26,3 +29,14 @@ add_test(NAME consumer_find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600 LABELS packaging)
+
+# The validator CLI over the good and the broken fixtures: exit 0 and 2 as the spec says.
+if(TARGET walkmate-bench)
+  add_test(NAME bench_validate_good COMMAND walkmate-bench validate ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/good)
+  add_test(NAME bench_validate_broken COMMAND walkmate-bench validate ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/broken)
+  set_tests_properties(bench_validate_broken PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME bench_validate_reports_every_broken_file
+    COMMAND walkmate-bench validate ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/broken)
+  set_tests_properties(bench_validate_reports_every_broken_file PROPERTIES
+    PASS_REGULAR_EXPRESSION "11 scenario file\\(s\\) checked, 11 with errors")
+endif()

@@ -1,0 +1,37 @@
+#pragma once
+// The one configuration file of the whole planner (config/walkmate.yaml is the documented
+// example). It is read and validated once at start-up: an unknown key, a wrong type or an
+// out-of-range value is an InputError naming the file, the key and the value.
+#include <string>
+
+#include "walkmate/core/compliance.hpp"
+#include "walkmate/core/limits.hpp"
+
+namespace walkmate {
+
+enum class EastWestMapping { rotate, translate };
+
+struct ControlLoopConfig {
+  double rate_hz = 50.0;            ///< Pepper's ALMotion cycle
+  double stop_distance_m = 0.10;    ///< ALMotion's tangential security distance default
+  double horizon_s = 0.6;           ///< clearance prediction horizon of the blend
+};
+
+struct PlannerConfig {
+  ComplianceParams compliance;
+  MotionLimits limits;
+  ControlLoopConfig control;
+  bool backward_enabled = false;                     ///< off by default (medical team's request)
+  EastWestMapping east_west = EastWestMapping::rotate; ///< the patients' preference
+  std::string sensor_layout;  ///< path of a sensor layout file; empty: Pepper's built-in layout
+};
+
+/// Empty when valid; else "section.key = value: rule".
+std::string check(const PlannerConfig& c);
+
+/// Reads a planner configuration file. Every key is optional (defaults above); relative paths
+/// inside it are resolved against the file's folder. Throws InputError.
+PlannerConfig load_planner_config(const std::string& path);
+PlannerConfig parse_planner_config(const std::string& yaml_text, const std::string& name);
+
+}  // namespace walkmate
