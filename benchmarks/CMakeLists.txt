@@ -11,6 +11,12 @@ target_include_directories(walkmate-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(walkmate-bench PRIVATE WALKMATE_VERSION="${PROJECT_VERSION}"
   WALKMATE_DEFAULT_SUITE="${PROJECT_SOURCE_DIR}/maps/scenarios")
 install(TARGETS walkmate-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(WALKMATE_BUILD_TESTS)
+  add_test(NAME bench_cli_exit_codes COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:walkmate-bench>
+    -DSUITE=${PROJECT_SOURCE_DIR}/maps/scenarios -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_exit_codes
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_exit_codes.cmake)
+  set_tests_properties(bench_cli_exit_codes PROPERTIES TIMEOUT 300 LABELS bench)
+endif()
 
 # walkmate_add_micro_benchmark(<name> MODULES <module>... SOURCES <files>)
 #   A Google Benchmark executable over the object files of the modules it measures.
@@ -27,4 +33,8 @@ function(walkmate_add_micro_benchmark name)
 endfunction()
 
 walkmate_add_micro_benchmark(bench_compliance MODULES core SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_compliance.cpp)
+walkmate_add_micro_benchmark(bench_blending MODULES blending SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_blending.cpp)
+walkmate_add_micro_benchmark(bench_perception MODULES perception SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_perception.cpp)
+walkmate_add_micro_benchmark(bench_safety MODULES safety SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_safety.cpp)
+walkmate_add_micro_benchmark(bench_intent MODULES intent body SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_intent.cpp)
 # <- further micro benchmarks go here

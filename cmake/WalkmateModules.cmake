@@ -7,17 +7,11 @@ function(walkmate_add_module name)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
   set(target walkmate_${name})
   if(NOT sources)
-    # Headers only (or not written yet): an interface target keeps USES working.
-    add_library(${target} INTERFACE)
-    target_include_directories(${target} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-    foreach(use IN LISTS ARG_USES)
-      target_link_libraries(${target} INTERFACE walkmate_${use})
-    endforeach()
-    target_link_libraries(${target} INTERFACE ${ARG_DEPS})
-    set_property(TARGET ${target} PROPERTY WALKMATE_USES ${ARG_USES})
-    set_property(TARGET ${target} PROPERTY WALKMATE_HEADER_ONLY TRUE)
-    set(WALKMATE_MODULES ${WALKMATE_MODULES} ${name} CACHE INTERNAL "")
-    return()
+    # Headers only (or not written yet): an object library over an empty generated file keeps
+    # USES, compile options and the library's object list working the same way.
+    set(empty "${CMAKE_CURRENT_BINARY_DIR}/walkmate_${name}_empty.cpp")
+    file(WRITE "${empty}" "// walkmate module '${name}' has no sources yet\n")
+    set(sources "${empty}")
   endif()
   add_library(${target} OBJECT ${sources})
   target_include_directories(${target}

@@ -20,6 +20,14 @@ walkmate_add_module_tests(control)
 walkmate_add_module_tests(clearance)
 walkmate_add_module_tests(blending TIMEOUT 900)
 walkmate_add_module_tests(safety)
+walkmate_add_module_tests(body)
+walkmate_add_module_tests(intent MODULES body)
+walkmate_add_module_tests(perception)
+walkmate_add_module_tests(sim)
+walkmate_add_module_tests(planning)
+walkmate_add_module_tests(follow MODULES scenario)
+walkmate_add_module_tests(bench)
+walkmate_add_module_tests(controller MODULES body)
 # <- further module test suites go here
 
 # Packaging: install into a scratch prefix, then build a tiny consumer with find_package(walkmate).

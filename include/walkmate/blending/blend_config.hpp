@@ -1,0 +1,53 @@
+#pragma once
+// Configuration of the blend (shared control between the person's push and the corridor).
+// The blend chooses u = (vx, vy, omega) in the base frame every cycle by minimising
+//   R_c(d) |u - u_h|^2 + (1 - R_c(d)) |u - u_c|^2 + w_s |u - u_prev|^2
+// with the angular part weighted by angular_radius_m^2 (omega * radius is a rim speed, m/s),
+// subject to the hard constraints documented on Blender (blender.hpp).
+#include <cstdint>
+#include <string>
+
+#include "walkmate/core/compliance.hpp"
+#include "walkmate/core/limits.hpp"
+
+namespace walkmate {
+
+/// How the acceleration limit bounds the change of the linear velocity in one cycle.
+enum class AccelMode : std::uint8_t {
+  norm,      ///< |v - v_prev| <= max_accel * dt (a disc; the platform's planar limit)
+  per_axis,  ///< |vx - vx_prev| and |vy - vy_prev| each <= max_accel * dt (a box)
+};
+
+/// Which solver computes the blend. Both give the same optimum (within tolerance); see
+/// Blender for why the exact one is the real-time default.
+enum class BlendSolver : std::uint8_t {
+  exact,  ///< closed-form active-set projection (allocation-free, deterministic cost)
+  slsqp,  ///< NLopt LD_SLSQP with analytic gradients; nlopt_optimize allocates per call
+};
+
+struct BlendConfig {
+  MotionLimits limits{};          ///< speed/acceleration limits (the trial's by default)
+  ComplianceParams compliance{};  ///< R_c(d), the study's eq. 5 with B = 6/m by default
+  double smoothing_weight = 0.2;  ///< w_s >= 0: weight of |u - u_prev|^2 (damps jerk)
+  double angular_radius_m = 0.25; ///< > 0: omega is weighted as omega * radius (Pepper's
+                                  ///< base radius, so a turn costs like the rim's speed)
+  double horizon_s = 1.2;         ///< T > 0: clearance prediction horizon (s). When the rule
+                                  ///< d + T (g . v) >= d_stop is active the admissible speed
+                                  ///< toward the obstacle, (d - d_stop) / T, falls at v / T per
+                                  ///< second; the base can follow that only if v / T <= max_accel,
+                                  ///< so check() requires T >= max_speed / max_accel (1.17 s for
+                                  ///< the trial's limits). Then the braking distance is covered too.
+  double stop_distance_m = 0.10;  ///< d_stop >= 0: no motion toward an obstacle closer than this
+  AccelMode accel_mode = AccelMode::norm;
+  bool allow_backward = true;     ///< false: vx >= 0 (the medical team's request, finding 2)
+  bool allow_lateral = true;      ///< false: vy = 0 (east/west mapped to turning, finding 1)
+  BlendSolver solver = BlendSolver::exact;
+  int max_evaluations = 60;       ///< SLSQP hard budget (objective evaluations), >= 1
+  double max_time_s = 0.002;      ///< SLSQP hard wall-clock budget (s), > 0
+  double tolerance = 1e-9;        ///< feasibility tolerance (m/s) of the final check, > 0
+};
+
+/// Empty when valid; else "blend.<key> = value: rule" (limits.* and compliance.* as theirs).
+std::string check(const BlendConfig& c);
+
+}  // namespace walkmate

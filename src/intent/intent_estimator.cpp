@@ -1,0 +1,483 @@
+#include "walkmate/intent/intent_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "intent/biquad.hpp"
+#include "intent/thermal_watch.hpp"
+#include "intent/touch_supervisor.hpp"
+#include "walkmate/core/error.hpp"
+
+namespace walkmate::intent {
+
+namespace {
+
+constexpr std::size_t kN = static_cast<std::size_t>(kJointCount);
+constexpr std::size_t kKnee = static_cast<std::size_t>(JointId::knee_pitch);
+constexpr std::size_t kHipPitch = static_cast<std::size_t>(JointId::hip_pitch);
+constexpr std::size_t kHipRoll = static_cast<std::size_t>(JointId::hip_roll);
+constexpr std::size_t kHeadYaw = static_cast<std::size_t>(JointId::head_yaw);
+constexpr std::size_t kHeadPitch = static_cast<std::size_t>(JointId::head_pitch);
+
+// Axis positions at zero pose (pepper-platform.md 1.3), for the levers.
+constexpr std::array<double, kN> kAxisZ = {{0.334, 0.602, 0.681, 0.990, 0.990}};
+constexpr double kHeadAxisX = -0.038;
+
+bool lateral_joint(std::size_t j) { return j == kHipRoll || j == kHeadYaw; }
+
+double ema_alpha(double dt, double tau) { return dt / (tau + dt); }
+
+}  // namespace
+
+const char* to_string(ThermalState s) noexcept {
+  switch (s) {
+    case ThermalState::normal: return "normal";
+    case ThermalState::warning: return "warning";
+    case ThermalState::critical: return "critical";
+  }
+  return "?";
+}
+
+struct IntentEstimator::Impl final : detail::EventSink {
+  IntentConfig cfg;
+  PatientProfile profile;
+  bool configured = false;
+
+  // Per-joint state.
+  std::array<detail::TremorFilter, kN> tau_filter{}, theta_filter{};
+  std::array<double, kN> sign{}, prev_sensed{}, velocity{};
+  std::array<double, kN> tau_m{}, theta_offset{}, q_cal{};
+  // Force per joint -> base-frame force: F_axis = world_torque / lever.
+  std::array<double, kN> lever{};
+  bool have_holding = false;
+
+  // Calibration accumulators.
+  bool calibrating = false;
+  double cal_end = 0.0, cal_duration = 0.0;
+  bool cal_pending_start = false;
+  std::array<double, kN> cal_sum_load{}, cal_sum_theta{}, cal_sum_cmd{};
+  double cal_sum_sq_knee = 0.0;
+  long cal_count = 0;
+  bool pose_warned = false;
+
+  // Detection.
+  bool pushing = false;
+  double above_since = -1.0, below_since = -1.0;
+
+  // Personalisation.
+  double noise_floor = 0.3, threshold = 4.0, gain_scale = 1.0, push_level = 15.0, pushing_seconds = 0.0;
+  long long sessions = 0;
+
+  detail::TouchSupervisor touch;
+  detail::ThermalWatch thermal;
+  EventRing<kEventLogCapacity> log;
+  IntentOutput* current = nullptr;  // output of the running update, for raise()
+
+  double last_now = std::numeric_limits<double>::quiet_NaN();
+  bool input_bad = false;
+
+  void raise(double now, IntentEventType type, double value) noexcept override {
+    const IntentEvent e{now, type, value};
+    log.push(e);
+    if (current && current->event_count < kMaxEventsPerUpdate) current->events[current->event_count++] = e;
+  }
+
+  void reset_filters() noexcept {
+    for (std::size_t j = 0; j < kN; ++j) {
+      tau_filter[j].reset(0.0);
+      theta_filter[j].reset(0.0);
+    }
+  }
+
+  double personal_gain_target() const noexcept {
+    const AdaptationConfig& a = cfg.adaptation;
+    const double db = cfg.detection.deadband;
+    return std::clamp((a.reference_force - db) / std::max(push_level - db, 0.5), a.gain_min, a.gain_max);
+  }
+
+  double threshold_target() const noexcept {
+    const AdaptationConfig& a = cfg.adaptation;
+    return std::clamp(std::max(a.noise_multiplier * noise_floor, a.threshold_fraction * push_level), a.threshold_min,
+                      a.threshold_max);
+  }
+
+  static bool valid(const JointState& s) noexcept {
+    return std::isfinite(s.commanded) && std::isfinite(s.sensed) && std::fabs(s.commanded) < 3.2 &&
+           std::fabs(s.sensed) < 3.2 && std::isfinite(s.current) && s.current >= 0.0 && s.current < 50.0 &&
+           std::isfinite(s.temperature) && s.temperature > -50.0 && s.temperature < 200.0 &&
+           s.temperature_status >= 0 && s.temperature_status <= 3;
+  }
+
+  IntentOutput update(double now, const JointSignals& js, const ContactSensors& cs) noexcept;
+};
+
+IntentEstimator::IntentEstimator() : impl_(std::make_unique<Impl>()) {}
+IntentEstimator::~IntentEstimator() = default;
+IntentEstimator::IntentEstimator(IntentEstimator&&) noexcept = default;
+IntentEstimator& IntentEstimator::operator=(IntentEstimator&&) noexcept = default;
+
+void IntentEstimator::configure(const IntentConfig& config, const PatientProfile& profile) {
+  std::string problem = check(config);
+  if (!problem.empty()) throw InputError("<intent config>", "intent", "", problem);
+  problem = check(profile);
+  if (!problem.empty()) throw InputError("<patient profile " + profile.name + ">", "profile", "", problem);
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  Impl& m = *impl_;
+  m = Impl{};
+  m.cfg = config;
+  m.profile = profile;
+  const double fs = 1.0 / config.sample_period;
+  const FilterConfig& f = config.filter;
+  for (std::size_t j = 0; j < kN; ++j) {
+    m.tau_filter[j] = detail::TremorFilter(f.notch_hz, f.notch_q, f.lowpass_hz, fs);
+    m.theta_filter[j] = m.tau_filter[j];
+    m.sign[j] = 1.0;
+  }
+  m.prev_sensed.fill(std::numeric_limits<double>::quiet_NaN());
+  const auto c = static_cast<std::size_t>(profile.contact);
+  const double cz = config.contact_z[c], cx = config.contact_x[c];
+  // World torques from a force F at the contact (zero pose, axes at x = 0 except the head's):
+  //   pitch joints: tau_y = (z_c - z_axis) F_x;  hip roll: tau_x = -(z_c - z_axis) F_y;
+  //   head yaw: tau_z = (x_c - x_axis) F_y.
+  for (std::size_t j = 0; j < kN; ++j) m.lever[j] = cz - kAxisZ[j];
+  m.lever[kHipRoll] = -(cz - kAxisZ[kHipRoll]);
+  m.lever[kHeadYaw] = cx - kHeadAxisX;
+  m.threshold = profile.push_threshold;
+  m.push_level = config.adaptation.reference_force;
+  m.gain_scale = 1.0;
+  m.noise_floor = 0.3;
+  m.touch.configure(config.supervision);
+  m.thermal.configure(config.thermal);
+  m.configured = true;
+  m.cal_pending_start = true;  // the first update starts the no-touch calibration
+  m.cal_duration = config.calibration_duration;
+  m.calibrating = true;
+}
+
+bool IntentEstimator::configured() const noexcept { return impl_ && impl_->configured; }
+
+void IntentEstimator::start_calibration(double duration) noexcept {
+  if (!configured() || !std::isfinite(duration) || duration <= 0.0) return;
+  impl_->calibrating = true;
+  impl_->cal_pending_start = true;
+  impl_->cal_duration = duration;
+}
+
+void IntentEstimator::set_holding(JointId j, double tau_m, double theta_offset) noexcept {
+  const auto i = static_cast<std::size_t>(j);
+  if (!impl_ || i >= kN || !std::isfinite(tau_m) || !std::isfinite(theta_offset)) return;
+  impl_->tau_m[i] = tau_m;
+  impl_->theta_offset[i] = theta_offset;
+  impl_->have_holding = true;
+}
+
+double IntentEstimator::holding_torque(JointId j) const noexcept {
+  const auto i = static_cast<std::size_t>(j);
+  return impl_ && i < kN ? impl_->tau_m[i] : 0.0;
+}
+
+bool IntentEstimator::calibrated() const noexcept { return impl_ && impl_->have_holding; }
+
+void IntentEstimator::set_locked(bool locked) noexcept {
+  if (!impl_) return;
+  impl_->touch.set_locked(std::isfinite(impl_->last_now) ? impl_->last_now : 0.0, locked, *impl_);
+}
+
+void IntentEstimator::reset_bumper_latch() noexcept {
+  if (!impl_) return;
+  impl_->touch.reset_latch(std::isfinite(impl_->last_now) ? impl_->last_now : 0.0, *impl_);
+}
+
+bool IntentEstimator::pop_event(IntentEvent& out) noexcept { return impl_ && impl_->log.pop(out); }
+std::size_t IntentEstimator::dropped_events() const noexcept { return impl_ ? impl_->log.dropped() : 0; }
+
+PersonalState IntentEstimator::personal_state() const {
+  PersonalState s;
+  if (!impl_) return s;
+  s.noise_floor = impl_->noise_floor;
+  s.threshold = impl_->threshold;
+  s.gain_scale = impl_->gain_scale;
+  s.push_level = impl_->push_level;
+  s.sessions = impl_->sessions;
+  s.pushing_seconds = impl_->pushing_seconds;
+  return s;
+}
+
+std::string IntentEstimator::apply_personal_state(const PersonalState& s) {
+  if (!configured()) return "the estimator is not configured";
+  const AdaptationConfig& a = impl_->cfg.adaptation;
+  const auto out_of = [](const char* key, double v, double lo, double hi) -> std::string {
+    if (std::isfinite(v) && v >= lo && v <= hi) return {};
+    return std::string("personal state ") + key + " = " + std::to_string(v) + ": outside the safe bounds [" +
+           std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  };
+  for (const std::string& m : {out_of("threshold", s.threshold, a.threshold_min, a.threshold_max),
+                               out_of("gain_scale", s.gain_scale, a.gain_min, a.gain_max),
+                               out_of("noise_floor", s.noise_floor, 0.0, a.threshold_max),
+                               out_of("push_level", s.push_level, impl_->cfg.detection.deadband + 0.5, 200.0)}) {
+    if (!m.empty()) return m;
+  }
+  impl_->noise_floor = s.noise_floor;
+  impl_->threshold = s.threshold;
+  impl_->gain_scale = s.gain_scale;
+  impl_->push_level = s.push_level;
+  impl_->sessions = s.sessions;
+  impl_->pushing_seconds = s.pushing_seconds;
+  return {};
+}
+
+std::string IntentEstimator::load_personal_state_file(const std::string& path) {
+  const PersonalStateLoad r = load_personal_state(path);
+  if (!r.state) return "ignored: " + r.error;
+  const std::string refused = apply_personal_state(*r.state);
+  if (!refused.empty()) return "ignored: " + path + ": " + refused;
+  return {};
+}
+
+void IntentEstimator::save_personal_state_file(const std::string& path, const std::string& person) const {
+  PersonalState s = personal_state();
+  s.person = person;
+  s.sessions += 1;
+  save_personal_state(path, s);
+}
+
+IntentOutput IntentEstimator::update(double now, const JointSignals& joints, const ContactSensors& contacts) noexcept {
+  if (!impl_ || !impl_->configured) return IntentOutput{};
+  return impl_->update(now, joints, contacts);
+}
+
+IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, const ContactSensors& cs) noexcept {
+  IntentOutput out;
+  current = &out;
+  out.threshold = threshold;
+
+  // --- input validity --------------------------------------------------------------------------
+  bool ok_time = std::isfinite(now) && !(std::isfinite(last_now) && now < last_now);
+  bool ok_joints = true;
+  for (const JointState& s : js.joints) ok_joints = ok_joints && valid(s);
+  if (!ok_time || !ok_joints) {
+    if (!input_bad) raise(std::isfinite(now) ? now : last_now, IntentEventType::invalid_input, ok_time ? 1.0 : 0.0);
+    input_bad = true;
+    out.status = ok_time ? Status::input_invalid_joints : Status::input_invalid_time;
+    out.locked = touch.locked();
+    out.bumper_latched = touch.latched();
+    current = nullptr;
+    return out;
+  }
+  input_bad = false;
+  const double dt = std::isfinite(last_now) ? now - last_now : cfg.sample_period;
+  last_now = now;
+
+  // --- supervision and heat ----------------------------------------------------------------------
+  touch.update(now, cs, *this);
+  thermal.update(now, dt, js, *this);
+
+  // --- eq. 1-3 per joint -------------------------------------------------------------------------
+  const double v_alpha = ema_alpha(dt, 1.0 / (2.0 * kPi * cfg.detection.velocity_cutoff_hz));
+  std::array<double, kN> load{}, theta_raw{};
+  for (std::size_t j = 0; j < kN; ++j) {
+    const JointState& s = js.joints[j];
+    const JointModel& jm = cfg.joints[j];
+    theta_raw[j] = s.sensed - s.commanded;
+    // Current is unsigned: the deflection gives the sign (eq. 2). Within one dead zone (about an
+    // encoder count) of zero the sign is uncertain and so is the load small: a soft sign
+    // theta / dead_zone, clamped to +-1, makes the signed torque pass smoothly through zero
+    // instead of jumping by twice the current there.
+    const double dz = cfg.detection.sign_deadzone;
+    sign[j] = dz > 0.0 ? std::clamp(theta_raw[j] / dz, -1.0, 1.0) : (theta_raw[j] >= 0.0 ? 1.0 : -1.0);
+    load[j] = sign[j] * s.current * jm.torque_constant * jm.gear_ratio;  // tau_total
+    if (dt > 0.0 && prev_sensed[j] == prev_sensed[j]) velocity[j] += v_alpha * ((s.sensed - prev_sensed[j]) / dt - velocity[j]);
+    prev_sensed[j] = s.sensed;
+  }
+
+  // --- calibration of tau_m -------------------------------------------------------------------
+  if (calibrating) {
+    if (cal_pending_start) {
+      cal_pending_start = false;
+      cal_end = now + cal_duration;
+      cal_sum_load = {};
+      cal_sum_theta = {};
+      cal_sum_cmd = {};
+      cal_sum_sq_knee = 0.0;
+      cal_count = 0;
+    }
+    for (std::size_t j = 0; j < kN; ++j) {
+      cal_sum_load[j] += load[j];
+      cal_sum_theta[j] += theta_raw[j];
+      cal_sum_cmd[j] += js.joints[j].commanded;
+    }
+    cal_sum_sq_knee += load[kKnee] * load[kKnee];
+    ++cal_count;
+    if (now >= cal_end - 1e-9 && cal_count >= 5) {
+      const double n = static_cast<double>(cal_count);
+      const double mean_knee = cal_sum_load[kKnee] / n;
+      const double sd = std::sqrt(std::max(0.0, cal_sum_sq_knee / n - mean_knee * mean_knee));
+      calibrating = false;
+      if (sd > cfg.calibration_max_std) {
+        raise(now, IntentEventType::calibration_failed, sd);
+        if (!have_holding) {  // nothing to fall back on: try again
+          calibrating = true;
+          cal_pending_start = true;
+        }
+      } else {
+        for (std::size_t j = 0; j < kN; ++j) {
+          tau_m[j] = cal_sum_load[j] / n;
+          theta_offset[j] = cal_sum_theta[j] / n;
+          q_cal[j] = cal_sum_cmd[j] / n;
+        }
+        have_holding = true;
+        pose_warned = false;
+        reset_filters();
+        pushing = false;
+        above_since = below_since = -1.0;
+        raise(now, IntentEventType::calibration_done, tau_m[kKnee]);
+      }
+    }
+  }
+
+  // V_m and the force estimate.
+  double fx_sum = 0.0, fy_sum = 0.0, wx = 0.0, wy = 0.0;
+  double fwd_min = std::numeric_limits<double>::infinity(), fwd_max = -fwd_min, fwd_abs = 0.0;
+  int forward_inputs = 0;
+  bool pose_moved = false;
+  std::array<double, kN> theta_err{};
+  for (std::size_t j = 0; j < kN; ++j) theta_err[j] = theta_raw[j] - theta_offset[j];
+  // Gravity's moment grows with the tilt. The upper body above the hip tilts with both pitch
+  // joints, so the hip pitch's share couples into the knee and the knee's error into the hip.
+  std::array<double, kN> tilt = theta_err;
+  tilt[kHipPitch] = theta_err[kKnee] + theta_err[kHipPitch];
+  for (std::size_t j = 0; j < kN; ++j) {
+    const JointModel& jm = cfg.joints[j];
+    const double tau_f = -jm.coulomb * std::tanh(velocity[j] / cfg.detection.friction_velocity) - jm.viscous * velocity[j];
+    double tau_hold = tau_m[j] + jm.gravity_stiffness * tilt[j];
+    if (j == kKnee) tau_hold += cfg.joints[kHipPitch].gravity_stiffness * theta_err[kHipPitch];
+    const double tau_ext = tau_filter[j].step(load[j] - tau_f - tau_hold);
+    out.motion[j] = {tau_ext, theta_filter[j].step(theta_err[j])};
+    const JointInput& in = profile.inputs[j];
+    if (!in.enabled) continue;
+    if (have_holding && std::fabs(js.joints[j].commanded - q_cal[j]) > cfg.pose_tolerance) pose_moved = true;
+    const double force = in.gain * jm.sign * tau_ext / lever[j];
+    if (lateral_joint(j)) {
+      fy_sum += force;
+      wy += 1.0;
+    } else {
+      fx_sum += force;
+      wx += 1.0;
+      fwd_min = std::min(fwd_min, force);
+      fwd_max = std::max(fwd_max, force);
+      fwd_abs += std::fabs(force);
+      ++forward_inputs;
+    }
+  }
+  const Vec2 force{wx > 0.0 ? fx_sum / wx : 0.0, wy > 0.0 ? fy_sum / wy : 0.0};
+  const double magnitude = norm(force);
+  out.push_force = force;
+  out.push_magnitude = magnitude;
+  if (pose_moved && !pose_warned) {
+    pose_warned = true;
+    raise(now, IntentEventType::recalibration_needed, 0.0);
+  }
+  const bool ready = have_holding && !calibrating && !pose_moved;
+
+  // --- detection: threshold K with hysteresis and debounce --------------------------------------
+  const DetectionConfig& d = cfg.detection;
+  if (ready) {
+    if (!pushing) {
+      if (magnitude > threshold) {
+        if (above_since < 0.0) above_since = now;
+        if (now - above_since >= d.on_debounce - 1e-9) {
+          pushing = true;
+          below_since = -1.0;
+          raise(now, IntentEventType::push_started, magnitude);
+        }
+      } else {
+        above_since = -1.0;
+      }
+    } else {
+      if (magnitude < (1.0 - d.hysteresis) * threshold) {
+        if (below_since < 0.0) below_since = now;
+        if (now - below_since >= d.off_debounce - 1e-9) {
+          pushing = false;
+          above_since = -1.0;
+          raise(now, IntentEventType::push_ended, magnitude);
+        }
+      } else {
+        below_since = -1.0;
+      }
+    }
+  }
+
+  // --- personalisation: noise floor at rest, push level while pushing -----------------------------
+  if (ready && profile.adapt && dt > 0.0) {
+    const AdaptationConfig& a = cfg.adaptation;
+    if (pushing) {
+      push_level += ema_alpha(dt, a.time_constant) * (magnitude - push_level);
+    } else if (magnitude < (1.0 - d.hysteresis) * threshold) {
+      noise_floor += ema_alpha(dt, a.noise_time_constant) * (magnitude - noise_floor);
+    }
+    const double k_alpha = ema_alpha(dt, a.time_constant);
+    threshold += k_alpha * (threshold_target() - threshold);
+    gain_scale = personal_gain_target();
+  }
+  if (pushing && ready && dt > 0.0) pushing_seconds += dt;
+
+  // --- the twist ---------------------------------------------------------------------------------
+  const double o = profile.reversed ? -1.0 : 1.0;
+  const auto dead = [&](double v) { return v > d.deadband ? v - d.deadband : (v < -d.deadband ? v + d.deadband : 0.0); };
+  double f_forward = dead(o * force.x);  // person frame: forward
+  const double f_left = dead(o * force.y);
+  if (!profile.backward) f_forward = std::max(0.0, f_forward);
+  const double g = profile.adapt ? gain_scale : 1.0;
+  Twist2 u;
+  u.vx = o * profile.speed_gain * g * f_forward;
+  if (profile.east_west == EastWest::rotation) {
+    u.omega = profile.turn_gain * g * f_left;  // person's left -> counter-clockwise in either orientation
+  } else {
+    u.vy = o * profile.speed_gain * g * f_left;
+  }
+  // Scale to the limits, keeping the direction.
+  const double sp = u.speed();
+  double scale = 1.0;
+  if (sp > cfg.limits.max_speed) scale = std::min(scale, cfg.limits.max_speed / sp);
+  if (std::fabs(u.omega) > cfg.limits.max_omega) scale = std::min(scale, cfg.limits.max_omega / std::fabs(u.omega));
+  const double factor = thermal.speed_factor();
+  u = Twist2{u.vx * scale * factor, u.vy * scale * factor, u.omega * scale * factor};
+
+  // --- confidence: strength over the threshold and agreement of the forward joints -------------
+  double conf = ready ? std::clamp((magnitude - (1.0 - d.hysteresis) * threshold) / std::max(threshold, 1e-6), 0.0, 1.0) : 0.0;
+  if (forward_inputs >= 2 && fwd_abs > 1e-9) {
+    const double agreement = 1.0 - std::clamp((fwd_max - fwd_min) / (fwd_abs + 1.0), 0.0, 1.0);
+    conf *= 0.5 + 0.5 * agreement;
+  }
+
+  // --- status and output ---------------------------------------------------------------------------
+  out.pushing = pushing && ready;
+  out.locked = touch.locked();
+  out.bumper_latched = touch.latched();
+  out.calibrating = calibrating;
+  out.speed_factor = factor;
+  out.thermal = thermal.state();
+  out.knee_temperature = thermal.temperature();
+  out.ask_less_load = thermal.ask_less_load();
+  out.confidence = conf;
+  out.threshold = threshold;
+  bool move = false;
+  if (out.bumper_latched) {
+    out.status = Status::bumper_latched;
+  } else if (out.thermal == ThermalState::critical) {
+    out.status = Status::thermal_stop;
+  } else if (out.locked) {
+    out.status = Status::locked;
+  } else if (!ready || !out.pushing || (u.is_zero())) {
+    out.status = Status::idle;
+  } else {
+    move = true;
+    out.status = factor < 1.0 ? Status::limited : Status::ok;
+  }
+  out.u_h = move ? u : Twist2{};
+  current = nullptr;
+  return out;
+}
+
+}  // namespace walkmate::intent
