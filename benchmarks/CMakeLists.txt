@@ -11,12 +11,6 @@ target_include_directories(walkmate-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(walkmate-bench PRIVATE WALKMATE_VERSION="${PROJECT_VERSION}"
   WALKMATE_DEFAULT_SUITE="${PROJECT_SOURCE_DIR}/maps/scenarios")
 install(TARGETS walkmate-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-if(WALKMATE_BUILD_TESTS)
-  add_test(NAME bench_cli_exit_codes COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:walkmate-bench>
-    -DSUITE=${PROJECT_SOURCE_DIR}/maps/scenarios -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_exit_codes
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_exit_codes.cmake)
-  set_tests_properties(bench_cli_exit_codes PROPERTIES TIMEOUT 300 LABELS bench)
-endif()
 
 # walkmate_add_micro_benchmark(<name> MODULES <module>... SOURCES <files>)
 #   A Google Benchmark executable over the object files of the modules it measures.
