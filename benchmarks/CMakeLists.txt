@@ -28,6 +28,7 @@ endfunction()
 
 walkmate_add_micro_benchmark(bench_compliance MODULES core SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_compliance.cpp)
 walkmate_add_micro_benchmark(bench_blending MODULES blending SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_blending.cpp)
+walkmate_add_micro_benchmark(bench_follow MODULES follow scenario SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_follow.cpp)
 walkmate_add_micro_benchmark(bench_perception MODULES perception SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_perception.cpp)
 walkmate_add_micro_benchmark(bench_safety MODULES safety SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_safety.cpp)
 walkmate_add_micro_benchmark(bench_intent MODULES intent body SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_intent.cpp)

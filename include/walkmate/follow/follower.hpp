@@ -1,0 +1,82 @@
+#pragma once
+// Follow mode's perception and target in one object for the controller: leg detection on the
+// horizontal lasers, the multi-person tracker, the followed person, and the follow law. One
+// step() per control cycle (50 Hz); each laser frame is used once, when its stamp is new.
+#include <array>
+#include <string>
+
+#include "walkmate/core/sensor_data.hpp"
+#include "walkmate/core/sensor_layout.hpp"
+#include "walkmate/core/stamped.hpp"
+#include "walkmate/follow/follow_target.hpp"
+#include "walkmate/follow/followed_person.hpp"
+#include "walkmate/follow/leg_detector.hpp"
+#include "walkmate/follow/person_tracker.hpp"
+
+namespace walkmate {
+
+struct FollowerConfig {
+  LegDetectorConfig detector;
+  PersonTrackerConfig tracker;
+  FollowedPersonConfig target;
+  FollowConfig follow;
+  /// A laser frame older than this is not used (s): two periods of Pepper's 6.66 Hz.
+  double laser_timeout_s = 0.3;
+  /// An external person observation older than this is not used (s).
+  double person_timeout_s = 0.3;
+  /// look_behind(): Pepper is blind behind (131-229 deg), where the person stands at the start;
+  /// the robot turns this far toward the crutch side so that a side laser sees behind (rad).
+  double look_behind_turn_rad = 1.13;  // 65 deg: a person straight behind appears at 115 deg
+};
+
+/// Empty when valid; else the first message of the parts' checks.
+std::string check(const FollowerConfig& c);
+
+class Follower {
+ public:
+  void configure(const SensorLayout& layout, const FollowerConfig& config);
+
+  /// One control cycle. Runs detection and tracking on every laser frame that is new since the
+  /// last step, applies a fresh external observation to the target, updates the target's state
+  /// and computes u_h (base frame). Returns the follow law's status (ok, waiting_for_person,
+  /// searching_person), or the input fault that made it hold still (u_h zero): not_configured,
+  /// input_invalid_time, input_invalid_odometry, input_invalid_laser.
+  Status step(double now, const Pose2& map_T_base, const SensorFrame& sensors, const Stamped<PersonObservation>& person,
+              Twist2& u_h) noexcept;
+
+  /// The therapist designates a track (its id), or the nearest person behind the robot.
+  bool designate(int track_id, double now) noexcept;
+  int designate_nearest_behind(const Pose2& map_T_base, double now) noexcept;
+  /// Designates the person an external tracker sees (a new confirmed track there). Returns its id, or 0.
+  int designate_observed(const Stamped<PersonObservation>& person) noexcept;
+  /// The start of a session when nobody is seen behind yet: step() turns the robot in place
+  /// (toward the crutch side, look_behind_turn_rad) until a confirmed person stands behind the
+  /// pose given here, designates them and starts following (searching_person until then).
+  void look_behind(const Pose2& map_T_base) noexcept;
+  bool looking_behind() const noexcept { return looking_behind_; }
+
+  const LegDetector& detector() const noexcept { return detector_; }
+  const PersonTracker& tracker() const noexcept { return tracker_; }
+  const FollowedPerson& target() const noexcept { return target_; }
+  const FollowTarget& law() const noexcept { return law_; }
+  const PersonCandidates& candidates() const noexcept { return candidates_; }
+
+ private:
+  void use_external(double now, const Stamped<PersonObservation>& person) noexcept;
+
+  FollowerConfig config_;
+  LegDetector detector_;
+  PersonTracker tracker_;
+  FollowedPerson target_;
+  FollowTarget law_;
+  PersonCandidates candidates_;
+  std::array<double, kMaxLasers> used_stamp_{};
+  double used_person_stamp_ = -1e300;
+  double last_now_ = -1e300;
+  Pose2 behind_of_;            // look_behind(): "behind" is judged in this pose's frame
+  bool looking_behind_ = false;
+  int laser_count_ = 0;
+  bool configured_ = false;
+};
+
+}  // namespace walkmate

@@ -1,0 +1,170 @@
+#include "walkmate/follow/follow_target.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "walkmate/core/error.hpp"
+
+namespace walkmate {
+
+namespace {
+std::string bad(const char* key, double value, const char* rule) {
+  std::ostringstream s;
+  s << "follow." << key << " = " << value << ": " << rule;
+  return s.str();
+}
+bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+
+Vec2 clamp_norm(Vec2 v, double max) {
+  const double n = norm(v);
+  return n > max ? v * (max / n) : v;
+}
+}  // namespace
+
+std::string check(const FollowConfig& c) {
+  if (c.crutch_side != CrutchSide::right && c.crutch_side != CrutchSide::left) return bad("crutch_side", static_cast<double>(c.crutch_side), "must be right or left");
+  if (!in(c.ahead_m, -2.0, 3.0)) return bad("ahead", c.ahead_m, "must be in [-2, 3] m");
+  if (!in(c.lateral_m, 0.0, 3.0)) return bad("lateral", c.lateral_m, "must be in [0, 3] m");
+  if (!in(c.proxemic_min_m, 0.1, 3.0)) return bad("proxemic_min", c.proxemic_min_m, "must be in [0.1, 3] m");
+  if (!in(c.band_min_m, c.proxemic_min_m, 5.0)) return bad("band_min", c.band_min_m, "must be in [proxemic_min, 5] m");
+  if (!in(c.band_max_m, c.band_min_m, 10.0) || c.band_max_m <= c.band_min_m) return bad("band_max", c.band_max_m, "must be in (band_min, 10] m");
+  const double place = std::hypot(c.ahead_m, c.lateral_m);
+  if (!(place >= c.band_min_m && place <= c.band_max_m)) return bad("ahead", c.ahead_m, "the place (ahead, lateral) must lie inside the band");
+  if (!(c.lateral_m >= 0.3)) return bad("lateral", c.lateral_m, "must be >= 0.3 m so the place is off the person's path");
+  if (!in(c.position_gain, 0.01, 10.0)) return bad("position_gain", c.position_gain, "must be in [0.01, 10] 1/s");
+  if (!in(c.yaw_gain, 0.01, 10.0)) return bad("yaw_gain", c.yaw_gain, "must be in [0.01, 10] 1/s");
+  if (!in(c.person_bearing_rad, 0.0, kPi)) return bad("person_bearing", c.person_bearing_rad, "must be in [0, pi] rad");
+  if (!in(c.stop_speed_mps, 0.0, 1.0)) return bad("stop_speed", c.stop_speed_mps, "must be in [0, 1] m/s");
+  if (!in(c.walk_speed_mps, c.stop_speed_mps, 2.0)) return bad("walk_speed", c.walk_speed_mps, "must be in [stop_speed, 2] m/s");
+  if (!in(c.max_speed_mps, 0.01, 0.83)) return bad("max_speed", c.max_speed_mps, "must be in [0.01, 0.83] m/s");
+  if (!in(c.max_omega_rps, 0.01, 2.0)) return bad("max_omega", c.max_omega_rps, "must be in [0.01, 2] rad/s");
+  if (!in(c.lost_decel_mps2, 0.01, 3.0)) return bad("lost_decel", c.lost_decel_mps2, "must be in [0.01, 3] m/s^2");
+  return {};
+}
+
+void FollowTarget::configure(const FollowConfig& config) {
+  if (const std::string e = check(config); !e.empty()) throw InputError("<config>", "follow", "", e);
+  config_ = config;
+  reset(Pose2{});
+}
+
+void FollowTarget::reset(const Pose2& map_T_base) noexcept {
+  // Until the person walks, assume they face the way the robot does (they stand behind it).
+  heading_ = map_T_base.yaw;
+  heading_known_ = false;
+  walking_ = false;
+  last_ = Twist2{};
+  have_time_ = false;
+  diag_ = FollowDiagnostics{};
+}
+
+double FollowTarget::yaw_rate_toward(double yaw_error) const noexcept {
+  return std::clamp(config_.yaw_gain * wrap_angle(yaw_error), -config_.max_omega_rps, config_.max_omega_rps);
+}
+
+Status FollowTarget::compute(double now, const Pose2& map_T_base, const FollowedPerson& target, Twist2& u_h) noexcept {
+  u_h = Twist2{};
+  if (!std::isfinite(now) || (have_time_ && now < last_time_)) return Status::input_invalid_time;
+  if (!is_finite(map_T_base)) return Status::input_invalid_odometry;
+  const double dt = have_time_ ? now - last_time_ : 0.0;
+  last_time_ = now;
+  have_time_ = true;
+  Status status = Status::ok;
+  switch (target.state()) {
+    case TargetState::tracking:
+      u_h = follow(map_T_base, target.estimate(), status);
+      break;
+    case TargetState::lost:
+      u_h = search(dt, map_T_base, target.estimate().position, true);
+      status = Status::searching_person;
+      break;
+    case TargetState::none:
+      u_h = search(dt, map_T_base, Vec2{}, false);
+      status = Status::searching_person;
+      break;
+  }
+  last_ = u_h;
+  return status;
+}
+
+Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& person, Status& status) noexcept {
+  const FollowConfig& c = config_;
+  const Vec2 p = person.position, r = map_T_base.position();
+  const double speed = norm(person.velocity);
+  if (!heading_known_) {
+    heading_ = map_T_base.yaw;
+    heading_known_ = true;
+  }
+  walking_ = walking_ ? speed > c.stop_speed_mps : speed > c.walk_speed_mps;
+  if (walking_) heading_ = std::atan2(person.velocity.y, person.velocity.x);
+  const Vec2 h{std::cos(heading_), std::sin(heading_)};
+  // The free side: left of the walking direction when the crutch is in the right hand.
+  const double side = c.crutch_side == CrutchSide::right ? 1.0 : -1.0;
+  const Vec2 place = p + rotate(Vec2{c.ahead_m, side * c.lateral_m}, heading_);
+  const Vec2 to_person = p - r;
+  const double d = norm(to_person);
+  const bool in_band = d >= c.band_min_m && d <= c.band_max_m;
+
+  Vec2 v;
+  if (walking_) {
+    // Feed-forward of the person's pace plus a pull to the place.
+    v = person.velocity + (place - r) * c.position_gain;
+    // Never walk back toward a person who lags: wait for them instead.
+    const double along = dot(v, h);
+    if (along < 0.0) v -= h * along;
+    const bool ahead_of_person = dot(r - p, h) > 0.0;
+    status = (d > c.band_max_m && ahead_of_person) ? Status::waiting_for_person : Status::ok;
+  } else {
+    // The person stands: hold still (a still robot steadies the person) while inside the band;
+    // only re-place when outside it.
+    status = Status::waiting_for_person;
+    v = in_band ? Vec2{} : (place - r) * c.position_gain;
+  }
+  v = clamp_norm(v, c.max_speed_mps);
+  // Proxemics: no approach inside proxemic_min, a linearly shrinking approach speed up to the
+  // band's inner edge.
+  if (d > 1e-9) {
+    const Vec2 n = to_person / d;
+    const double toward = dot(v, n);
+    const double allowed = c.max_speed_mps * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
+    if (toward > allowed) v -= n * (toward - allowed);
+  }
+  // Keep the person at the side laser's bearing (on the person's side of the robot).
+  double omega = 0.0;
+  if (d > 1e-6) {
+    const double bearing = std::atan2(to_person.y, to_person.x);
+    omega = yaw_rate_toward(bearing + side * c.person_bearing_rad - map_T_base.yaw);
+  }
+  diag_.place = place;
+  diag_.distance_m = d;
+  diag_.heading_rad = heading_;
+  diag_.person_walking = walking_;
+  diag_.in_band = in_band;
+  const Vec2 vb = rotate(v, -map_T_base.yaw);
+  return Twist2{vb.x, vb.y, omega};
+}
+
+Twist2 FollowTarget::search(double dt, const Pose2& map_T_base, Vec2 last_seen, bool turn) noexcept {
+  // Slow down along the last command's direction at lost_decel; turn only once stopped.
+  const Vec2 lin = last_.linear();
+  const double s = norm(lin);
+  const double slower = std::max(0.0, s - config_.lost_decel_mps2 * dt);
+  const Vec2 v = s > 1e-12 ? lin * (slower / s) : Vec2{};
+  double omega = 0.0;
+  if (slower <= 1e-9 && turn) {
+    const Vec2 to = last_seen - map_T_base.position();
+    if (norm(to) > 1e-6) omega = yaw_rate_toward(std::atan2(to.y, to.x) - map_T_base.yaw);
+  } else if (slower > 1e-9) {
+    // Keep turning less and less while slowing, in step with the linear part.
+    omega = s > 1e-12 ? last_.omega * (slower / s) : 0.0;
+  }
+  walking_ = false;
+  diag_.place = last_seen;
+  diag_.distance_m = turn ? norm(last_seen - map_T_base.position()) : 0.0;
+  diag_.person_walking = false;
+  diag_.in_band = false;
+  return Twist2{v.x, v.y, omega};
+}
+
+}  // namespace walkmate

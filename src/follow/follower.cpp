@@ -1,0 +1,155 @@
+#include "walkmate/follow/follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "walkmate/core/error.hpp"
+
+namespace walkmate {
+
+std::string check(const FollowerConfig& c) {
+  if (std::string e = check(c.detector); !e.empty()) return e;
+  if (std::string e = check(c.tracker); !e.empty()) return e;
+  if (std::string e = check(c.target); !e.empty()) return e;
+  if (std::string e = check(c.follow); !e.empty()) return e;
+  const auto bad = [](const char* key, double v, const char* rule) {
+    std::ostringstream s;
+    s << "follow." << key << " = " << v << ": " << rule;
+    return s.str();
+  };
+  if (!(std::isfinite(c.laser_timeout_s) && c.laser_timeout_s > 0.0 && c.laser_timeout_s <= 5.0)) {
+    return bad("laser_timeout", c.laser_timeout_s, "must be in (0, 5] s");
+  }
+  if (!(std::isfinite(c.person_timeout_s) && c.person_timeout_s > 0.0 && c.person_timeout_s <= 5.0)) {
+    return bad("person_timeout", c.person_timeout_s, "must be in (0, 5] s");
+  }
+  if (!(std::isfinite(c.look_behind_turn_rad) && c.look_behind_turn_rad >= 0.0 && c.look_behind_turn_rad <= kPi)) {
+    return bad("look_behind_turn", c.look_behind_turn_rad, "must be in [0, pi] rad");
+  }
+  return {};
+}
+
+void Follower::configure(const SensorLayout& layout, const FollowerConfig& config) {
+  configured_ = false;
+  if (const std::string e = check(config); !e.empty()) throw InputError("<config>", "follow", "", e);
+  detector_.configure(layout, config.detector);
+  tracker_.configure(config.tracker);
+  target_.configure(config.target);
+  law_.configure(config.follow);
+  config_ = config;
+  laser_count_ = static_cast<int>(layout.lasers.size());
+  used_stamp_.fill(-1e300);
+  used_person_stamp_ = -1e300;
+  last_now_ = -1e300;
+  looking_behind_ = false;
+  candidates_.clear();
+  configured_ = true;
+}
+
+bool Follower::designate(int track_id, double now) noexcept { return target_.designate(tracker_, track_id, now); }
+
+int Follower::designate_nearest_behind(const Pose2& map_T_base, double now) noexcept {
+  return target_.designate_nearest_behind(tracker_, map_T_base, now);
+}
+
+void Follower::look_behind(const Pose2& map_T_base) noexcept {
+  if (!is_finite(map_T_base)) return;
+  behind_of_ = map_T_base;
+  looking_behind_ = true;
+  target_.release();
+}
+
+namespace {
+PersonCandidate external_candidate(const PersonObservation& o) {
+  PersonCandidate z;
+  z.position = o.position;
+  z.kind = CandidateKind::external;
+  z.confidence = o.confidence;
+  return z;
+}
+}  // namespace
+
+int Follower::designate_observed(const Stamped<PersonObservation>& person) noexcept {
+  if (!configured_ || !person.received() || !is_finite(person.value.position)) return 0;
+  const int id = tracker_.add_confirmed(person.stamp, external_candidate(person.value));
+  if (id != 0) target_.designate(tracker_, id, person.stamp);
+  used_person_stamp_ = person.stamp;
+  return id;
+}
+
+void Follower::use_external(double now, const Stamped<PersonObservation>& person) noexcept {
+  if (!person.fresh(now, config_.person_timeout_s) || !(person.stamp > used_person_stamp_)) return;
+  if (!is_finite(person.value.position) || !(person.value.confidence > 0.0)) return;
+  used_person_stamp_ = person.stamp;
+  const PersonCandidate z = external_candidate(person.value);
+  // The external tracker reports the followed person, but it too can be wrong: it only counts
+  // where it agrees with our own estimate (the track's gate, or the re-acquisition gate).
+  if (target_.state() == TargetState::tracking) {
+    tracker_.update_track(target_.track_id(), person.stamp, z);
+  } else if (target_.state() == TargetState::lost && target_.in_reacquire_gate(z.position, now)) {
+    const int id = tracker_.add_confirmed(person.stamp, z);
+    if (id != 0) target_.rebind(id);
+  }
+}
+
+Status Follower::step(double now, const Pose2& map_T_base, const SensorFrame& sensors, const Stamped<PersonObservation>& person,
+                      Twist2& u_h) noexcept {
+  u_h = Twist2{};
+  if (!configured_) return Status::not_configured;
+  if (!std::isfinite(now) || now < last_now_) return Status::input_invalid_time;
+  if (!is_finite(map_T_base)) return Status::input_invalid_odometry;
+  last_now_ = now;
+  // Lasers whose frame is new since the last step (they run at 6.66 Hz, the step at 50 Hz).
+  std::array<ScanView, kMaxLasers> views{};
+  double stamp = -1e300;
+  bool any = false;
+  for (int i = 0; i < laser_count_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Stamped<LaserFrame>& l = sensors.lasers[k];
+    if (!l.fresh(now, config_.laser_timeout_s) || !(l.stamp > used_stamp_[k])) continue;
+    views[k] = ScanView{l.value.ranges.data(), l.value.beam_count};
+    stamp = std::max(stamp, l.stamp);
+    any = true;
+  }
+  if (any) {
+    // The robot pose of this step stands in for the pose at the scan (a laser period at walking
+    // speed is about 5 cm; localisation does not offer poses in the past).
+    // Tell the detector where tracked people should be, so that it does not pair the legs of
+    // two people walking side by side.
+    std::array<Vec2, kMaxPersonTracks> hints{};
+    int hint_count = 0;
+    for (int i = 0; i < tracker_.count(); ++i) {
+      const PersonTrack& t = tracker_.track(i);
+      if (t.confirmed()) hints[static_cast<std::size_t>(hint_count++)] = t.position_at(stamp);
+    }
+    detector_.set_hints(hints.data(), hint_count);
+    const Status s = detector_.detect(map_T_base, views.data(), laser_count_, candidates_);
+    if (!is_ok(s)) return s;
+    for (int i = 0; i < laser_count_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (views[k].count > 0) used_stamp_[k] = sensors.lasers[k].stamp;
+    }
+    const Status t = tracker_.update(std::max(stamp, tracker_.last_time()), candidates_);
+    if (!is_ok(t)) return t;
+  }
+  use_external(now, person);
+  if (looking_behind_) {
+    if (target_.designate_nearest_behind(tracker_, behind_of_, now) == 0 && target_.state() == TargetState::none) {
+      // Turn in place to bring the space behind into a side laser: to the right (clockwise)
+      // when the crutch is in the right hand, so the person ends up on the robot's right.
+      const FollowConfig& f = config_.follow;
+      const double side = f.crutch_side == CrutchSide::right ? -1.0 : 1.0;
+      const double err = wrap_angle(behind_of_.yaw + side * config_.look_behind_turn_rad - map_T_base.yaw);
+      u_h = Twist2{0.0, 0.0, std::clamp(f.yaw_gain * err, -f.max_omega_rps, f.max_omega_rps)};
+      return Status::searching_person;
+    }
+    // Found (or designated meanwhile): they face the way the robot faced when asked.
+    looking_behind_ = false;
+    law_.reset(behind_of_);
+  }
+  target_.update(tracker_, now);
+  return law_.compute(now, map_T_base, target_, u_h);
+}
+
+}  // namespace walkmate
