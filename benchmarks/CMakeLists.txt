@@ -31,5 +31,6 @@ walkmate_add_micro_benchmark(bench_blending MODULES blending SOURCES ${CMAKE_CUR
 walkmate_add_micro_benchmark(bench_follow MODULES follow scenario SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_follow.cpp)
 walkmate_add_micro_benchmark(bench_perception MODULES perception SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_perception.cpp)
 walkmate_add_micro_benchmark(bench_safety MODULES safety SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_safety.cpp)
+walkmate_add_micro_benchmark(bench_clearance MODULES clearance SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_clearance.cpp)
 walkmate_add_micro_benchmark(bench_intent MODULES intent body SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_intent.cpp)
 # <- further micro benchmarks go here

@@ -1,0 +1,108 @@
+#pragma once
+// The real-time obstacle picture around the robot: a preallocated robot-centred rolling window
+// combining the prior occupancy grid with live laser and sonar hits, its distance field, and the
+// exact footprint queries over it. configure() allocates; update() and every query are noexcept
+// and allocation-free (an allocation-counting test proves it).
+//
+// Live hits are kept per map cell in a ring buffer indexed by the cell's global coordinates
+// modulo the window size, so rolling the window moves nothing: a slot whose stored cell is not
+// the one it now stands for is simply empty. Hits decay after hit_lifetime_s; a laser beam that
+// passes through a cell erases its live hit (a person who walked away leaves it clear).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "walkmate/clearance/clearance_types.hpp"
+#include "walkmate/clearance/distance_field.hpp"
+#include "walkmate/clearance/footprint.hpp"
+#include "walkmate/core/sensor_data.hpp"
+#include "walkmate/core/sensor_layout.hpp"
+#include "walkmate/core/status.hpp"
+#include "walkmate/map/occupancy_grid.hpp"
+
+namespace walkmate {
+
+struct LocalClearanceConfig {
+  double size_m = 6.0;           ///< window side (m), default 6; centred on the robot
+  double resolution_m = 0.05;    ///< cell size (m), default 0.05 (the maps' resolution)
+  double hit_lifetime_s = 2.0;   ///< a live hit counts for this long (s), default 2
+  bool clear_along_beams = true; ///< laser beams erase live hits they pass through, default true
+  bool use_sonars = true;        ///< sonar echoes mark their arc (60 deg cone) at the range, default true
+  bool use_bumpers = true;       ///< a pressed bumper marks a hit just outside the shell at the bumper, default true
+  bool unknown_is_obstacle = true; ///< unknown prior cells (and outside the prior) block, default true
+  double field_max_distance_m = 2.0; ///< distance field saturation (m), default 2
+  double query_range_m = 1.5;    ///< exact clearance range (m), default 1.5 (beyond: lower bound)
+};
+
+/// Empty when usable; else "local_clearance.<key> = value: rule". The window must hold the
+/// query range around the footprint: size_m / 2 >= query_range_m + footprint radius (0.3 m) + 1 cell.
+std::string check(const LocalClearanceConfig& config);
+
+class LocalClearanceMap {
+ public:
+  LocalClearanceMap() = default;
+  /// prior may be null (live obstacles only) or a map in the same map frame (copied).
+  /// Throws InputError when the configuration, the footprint or the layout is unusable.
+  void configure(const LocalClearanceConfig& config, const Footprint& footprint, const SensorLayout& layout,
+                 const OccupancyGrid* prior);
+  bool configured() const noexcept { return configured_; }
+
+  /// One cycle at time now (s): rolls the window to map_T_base, inserts the laser frames and
+  /// sonar readings (and pressed bumpers) whose stamps are new (at map_T_base: the latency of one frame is neglected),
+  /// drops decayed hits, rebuilds the window's obstacles and distance field. Returns ok,
+  /// not_configured, input_invalid_time, input_invalid_odometry, input_invalid_laser (a beam
+  /// count different from the layout or a NaN / negative range: that frame is skipped, the rest
+  /// still updates) or input_invalid_sonar.
+  Status update(double now, const Pose2& map_T_base, const SensorFrame& frame) noexcept;
+
+  ClearanceResult clearance(const Pose2& map_T_base) const noexcept;
+  bool in_collision(const Pose2& map_T_base) const noexcept;
+  /// max_distance_m is capped at what the window holds (size_m / 2 - footprint radius).
+  SweepResult sweep(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame, double max_distance_m) const noexcept;
+  double distance(Vec2 map_point) const noexcept { return field_.distance(map_point); }
+  double distance_and_gradient(Vec2 map_point, Vec2& gradient) const noexcept {
+    return field_.distance_and_gradient(map_point, gradient);
+  }
+
+  const DistanceField& field() const noexcept { return field_; }
+  const LocalClearanceConfig& config() const noexcept { return config_; }
+  int cells_per_side() const noexcept { return n_; }
+  /// Lower-left corner of the window in the map frame (the window is axis-aligned).
+  Vec2 window_origin() const noexcept { return origin_; }
+  /// Window cell (col, row): obstacle after the last update (outside the window: true).
+  bool is_obstacle(int col, int row) const noexcept;
+  /// Obstacle at a map point after the last update (outside the window: true).
+  bool is_obstacle_at(Vec2 map_point) const noexcept;
+  /// Window cells holding a live (undecayed) hit after the last update.
+  int live_cells() const noexcept { return live_count_; }
+
+ private:
+  void mark_hit(Vec2 map_point, double stamp) noexcept;
+  void clear_ray(Vec2 from, Vec2 to) noexcept;
+  std::size_t slot_of(std::int64_t gx, std::int64_t gy) const noexcept;
+  bool prior_obstacle(Vec2 map_point) const noexcept;
+
+  bool configured_ = false;
+  LocalClearanceConfig config_;
+  Footprint footprint_;
+  SensorLayout layout_;
+  bool has_prior_ = false;
+  bool prior_aligned_ = false;  // axis-aligned prior at the window's resolution: same cell lattice
+  OccupancyGrid prior_;
+  double prior_cos_ = 1.0, prior_sin_ = 0.0;
+  int n_ = 0;
+  double res_ = 0.05;
+  Vec2 anchor_;                      // map point of the global cell lattice's (0, 0) corner
+  std::int64_t gx0_ = 0, gy0_ = 0;   // global cell of the window's (0, 0)
+  Vec2 origin_;
+  double now_ = 0.0;
+  int live_count_ = 0;
+  std::vector<double> hit_time_;     // per slot: stamp of the live hit, or -inf
+  std::vector<std::int64_t> hit_key_;// per slot: which global cell the slot holds
+  std::vector<std::uint8_t> mask_;   // window cells, row-major, row 0 = min y
+  std::vector<double> last_laser_stamp_, last_sonar_stamp_;
+  double last_contact_stamp_ = 0.0;
+  DistanceField field_;
+};
+
+}  // namespace walkmate

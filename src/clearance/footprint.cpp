@@ -1,0 +1,99 @@
+#include "walkmate/clearance/footprint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "walkmate/core/error.hpp"
+
+namespace walkmate {
+
+std::vector<Vec2> pepper_shell_polygon() {
+  // Mirror-symmetric about x; see the header for how each vertex matches the documented hull.
+  return {{0.180, -0.090}, {0.180, 0.090},  {0.150, 0.190},   {0.100, 0.237},  {0.000, 0.237},  {-0.230, 0.075},
+          {-0.250, 0.000}, {-0.230, -0.075}, {0.000, -0.237}, {0.100, -0.237}, {0.150, -0.190}};
+}
+
+namespace {
+
+std::string bad(const std::string& key, double value, const std::string& rule) {
+  std::ostringstream s;
+  s << "footprint." << key << " = " << value << ": " << rule;
+  return s.str();
+}
+
+// Mitred outward offset of a convex counter-clockwise polygon.
+std::vector<Vec2> inflate(const std::vector<Vec2>& v, double r) {
+  if (r <= 0.0) return v;
+  const std::size_t n = v.size();
+  std::vector<Vec2> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[(i + n - 1) % n], b = v[i], c = v[(i + 1) % n];
+    const Vec2 e0 = normalized(b - a), e1 = normalized(c - b);
+    const Vec2 n0{e0.y, -e0.x}, n1{e1.y, -e1.x};  // outward normals (counter-clockwise polygon)
+    // The vertex moves along the bisector so both adjacent edges move out by exactly r.
+    const Vec2 m = normalized(n0 + n1);
+    out[i] = b + m * (r / dot(m, n0));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string check(const FootprintConfig& c) {
+  const auto n = c.vertices.size();
+  if (n < 3 || n > static_cast<std::size_t>(kMaxFootprintVertices)) {
+    return bad("vertices.size", static_cast<double>(n), "must be in [3, 32]");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_finite(c.vertices[i])) return bad("vertices[" + std::to_string(i) + "].x", c.vertices[i].x, "must be finite");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = c.vertices[i], b = c.vertices[(i + 1) % n], d = c.vertices[(i + 2) % n];
+    if (norm(b - a) < 1e-4) return bad("vertices[" + std::to_string(i) + "]", norm(b - a), "repeated vertex");
+    if (cross(b - a, d - b) <= 0.0) {
+      return bad("vertices[" + std::to_string((i + 1) % n) + "]", cross(b - a, d - b),
+                 "the polygon must be strictly convex and counter-clockwise");
+    }
+    // The base origin must be strictly inside (the field-based culling measures from it).
+    if (cross(b - a, Vec2{} - a) <= 0.0) {
+      return bad("vertices[" + std::to_string(i) + "]", a.x, "the base origin must lie strictly inside the polygon");
+    }
+  }
+  if (!std::isfinite(c.z_min_m) || c.z_min_m < 0.0) return bad("z_min", c.z_min_m, "must be finite and >= 0");
+  if (!std::isfinite(c.z_max_m) || c.z_max_m <= c.z_min_m) return bad("z_max", c.z_max_m, "must be finite and > z_min");
+  if (!std::isfinite(c.inflation_m) || c.inflation_m < 0.0 || c.inflation_m > 0.3) {
+    return bad("inflation", c.inflation_m, "must be in [0, 0.3] m");
+  }
+  return {};
+}
+
+Footprint::Footprint() : Footprint(FootprintConfig{}) {}
+
+Footprint::Footprint(const FootprintConfig& config) : config_(config) {
+  const std::string problem = check(config);
+  if (!problem.empty()) throw InputError("", "footprint", "", problem);
+  vertices_ = inflate(config.vertices, config.inflation_m);
+  for (const Vec2 v : vertices_) radius_ = std::max(radius_, norm(v));
+}
+
+double Footprint::area() const noexcept {
+  double a = 0.0;
+  for (std::size_t i = 0, n = vertices_.size(); i < n; ++i) a += cross(vertices_[i], vertices_[(i + 1) % n]);
+  return 0.5 * a;
+}
+
+bool Footprint::contains(Vec2 p) const noexcept {
+  for (std::size_t i = 0, n = vertices_.size(); i < n; ++i) {
+    if (cross(vertices_[(i + 1) % n] - vertices_[i], p - vertices_[i]) < 0.0) return false;
+  }
+  return true;
+}
+
+double Footprint::support(Vec2 d) const noexcept {
+  double best = -1e300;
+  for (const Vec2 v : vertices_) best = std::max(best, dot(v, d));
+  return best;
+}
+
+}  // namespace walkmate

@@ -1,0 +1,279 @@
+#include "walkmate/clearance/local_clearance_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "clearance/cell_queries.hpp"
+#include "walkmate/core/error.hpp"
+
+namespace walkmate {
+
+namespace {
+constexpr double kNever = -std::numeric_limits<double>::infinity();
+constexpr std::int64_t kNoCell = std::numeric_limits<std::int64_t>::min();
+constexpr int kMaxSonarArcSamples = 512;
+
+std::int64_t key_of(std::int64_t gx, std::int64_t gy) noexcept {
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(gx) << 32) ^ (gy & 0xffffffffLL);
+}
+std::int64_t floor_cell(double v) noexcept { return static_cast<std::int64_t>(std::floor(std::clamp(v, -1e12, 1e12))); }
+}  // namespace
+
+std::string check(const LocalClearanceConfig& c) {
+  std::ostringstream s;
+  if (!(c.resolution_m >= 0.01 && c.resolution_m <= 0.5)) {
+    s << "local_clearance.resolution = " << c.resolution_m << ": must be in [0.01, 0.5] m";
+  } else if (!(c.size_m >= 1.0 && c.size_m <= 40.0) || c.size_m / c.resolution_m > 1000.0) {
+    s << "local_clearance.size = " << c.size_m << ": must be in [1, 40] m and at most 1000 cells";
+  } else if (!(c.hit_lifetime_s > 0.0 && c.hit_lifetime_s <= 600.0)) {
+    s << "local_clearance.hit_lifetime = " << c.hit_lifetime_s << ": must be in (0, 600] s";
+  } else if (!(c.query_range_m > 0.0 && c.query_range_m + 0.3 + c.resolution_m <= 0.5 * c.size_m)) {
+    s << "local_clearance.query_range = " << c.query_range_m << ": must be > 0 and <= size / 2 - 0.3 m - 1 cell";
+  } else if (!(c.field_max_distance_m > c.query_range_m && c.field_max_distance_m <= c.size_m)) {
+    s << "local_clearance.field_max_distance = " << c.field_max_distance_m << ": must be > query_range and <= size";
+  }
+  return s.str();
+}
+
+void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Footprint& footprint,
+                                  const SensorLayout& layout, const OccupancyGrid* prior) {
+  std::string problem = check(config);
+  if (problem.empty() && config.query_range_m + footprint.circumscribed_radius() + config.resolution_m > 0.5 * config.size_m) {
+    problem = "local_clearance.size = " + std::to_string(config.size_m) + ": too small for the footprint and query range";
+  }
+  if (problem.empty()) problem = check(layout);
+  if (!problem.empty()) throw InputError("", "local_clearance", "", problem);
+  configured_ = false;
+  config_ = config;
+  footprint_ = footprint;
+  layout_ = layout;
+  res_ = config.resolution_m;
+  n_ = static_cast<int>(std::lround(config.size_m / res_));
+  has_prior_ = prior != nullptr && !prior->empty();
+  prior_ = has_prior_ ? *prior : OccupancyGrid{};
+  prior_cos_ = has_prior_ ? std::cos(prior_.map_T_grid().yaw) : 1.0;
+  prior_sin_ = has_prior_ ? std::sin(prior_.map_T_grid().yaw) : 0.0;
+  // Share the prior's cell lattice when it is axis-aligned at the same resolution, so window
+  // cells are exactly prior cells (no resampling error).
+  anchor_ = Vec2{};
+  prior_aligned_ = has_prior_ && std::fabs(prior_.map_T_grid().yaw) < 1e-12 && std::fabs(prior_.resolution() - res_) < 1e-12;
+  if (prior_aligned_) anchor_ = prior_.map_T_grid().position();
+  const auto cells = static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_);
+  hit_time_.assign(cells, kNever);
+  hit_key_.assign(cells, kNoCell);
+  mask_.assign(cells, 0);
+  last_laser_stamp_.assign(static_cast<std::size_t>(kMaxLasers), kNever);
+  last_sonar_stamp_.assign(static_cast<std::size_t>(kMaxSonars), kNever);
+  last_contact_stamp_ = kNever;
+  field_.configure_window(n_, n_, res_, config.field_max_distance_m);
+  live_count_ = 0;
+  configured_ = true;
+}
+
+std::size_t LocalClearanceMap::slot_of(std::int64_t gx, std::int64_t gy) const noexcept {
+  const std::int64_t n = n_;
+  const std::int64_t sx = ((gx % n) + n) % n, sy = ((gy % n) + n) % n;
+  return static_cast<std::size_t>(sy * n + sx);
+}
+
+void LocalClearanceMap::mark_hit(Vec2 p, double stamp) noexcept {
+  const std::int64_t gx = floor_cell((p.x - anchor_.x) / res_), gy = floor_cell((p.y - anchor_.y) / res_);
+  // Only cells inside the current window: outside ones would take over a window cell's slot.
+  if (gx < gx0_ || gy < gy0_ || gx >= gx0_ + n_ || gy >= gy0_ + n_) return;
+  const std::size_t s = slot_of(gx, gy);
+  const std::int64_t k = key_of(gx, gy);
+  if (hit_key_[s] != k) {
+    hit_key_[s] = k;  // the slot held a cell that has left the window (or nothing)
+    hit_time_[s] = stamp;
+  } else {
+    hit_time_[s] = std::max(hit_time_[s], stamp);
+  }
+}
+
+void LocalClearanceMap::clear_ray(Vec2 from, Vec2 to) noexcept {
+  // Amanatides-Woo traversal of the cells from `from` up to (not including) the cell of `to`.
+  const Vec2 a = (from - anchor_) / res_, b = (to - anchor_) / res_;
+  std::int64_t x = floor_cell(a.x), y = floor_cell(a.y);
+  const std::int64_t xe = floor_cell(b.x), ye = floor_cell(b.y);
+  const Vec2 d = b - a;
+  const int sx = d.x > 0 ? 1 : -1, sy = d.y > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double tdx = d.x != 0.0 ? std::fabs(1.0 / d.x) : inf, tdy = d.y != 0.0 ? std::fabs(1.0 / d.y) : inf;
+  double tx = d.x != 0.0 ? ((sx > 0 ? (static_cast<double>(x) + 1.0 - a.x) : (a.x - static_cast<double>(x))) * tdx) : inf;
+  double ty = d.y != 0.0 ? ((sy > 0 ? (static_cast<double>(y) + 1.0 - a.y) : (a.y - static_cast<double>(y))) * tdy) : inf;
+  const std::int64_t max_steps = std::llabs(xe - x) + std::llabs(ye - y) + 2;
+  for (std::int64_t k = 0; k < max_steps && !(x == xe && y == ye); ++k) {
+    if (x >= gx0_ && y >= gy0_ && x < gx0_ + n_ && y < gy0_ + n_) {
+      const std::size_t s = slot_of(x, y);
+      if (hit_key_[s] == key_of(x, y)) hit_time_[s] = kNever;
+    }
+    if (tx < ty) {
+      tx += tdx;
+      x += sx;
+    } else {
+      ty += tdy;
+      y += sy;
+    }
+  }
+}
+
+bool LocalClearanceMap::prior_obstacle(Vec2 p) const noexcept {
+  // OccupancyGrid::world_to_cell() evaluates cos/sin per call; this runs for every window cell.
+  const double dx = p.x - prior_.map_T_grid().x, dy = p.y - prior_.map_T_grid().y;
+  const double u = std::floor((prior_cos_ * dx + prior_sin_ * dy) / prior_.resolution());
+  const double v = std::floor((-prior_sin_ * dx + prior_cos_ * dy) / prior_.resolution());
+  if (!(u >= 0.0 && v >= 0.0 && u < prior_.width() && v < prior_.height())) return config_.unknown_is_obstacle;
+  const Cell c = prior_.at(static_cast<int>(u), static_cast<int>(v));
+  return c == Cell::occupied || (c == Cell::unknown && config_.unknown_is_obstacle);
+}
+
+Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const SensorFrame& frame) noexcept {
+  if (!configured_) return Status::not_configured;
+  if (!std::isfinite(now)) return Status::input_invalid_time;
+  if (!is_finite(map_T_base)) return Status::input_invalid_odometry;
+  Status status = Status::ok;
+  now_ = now;
+  // Roll: the window's (0, 0) cell so that the robot sits in the middle cell.
+  gx0_ = floor_cell((map_T_base.x - anchor_.x) / res_) - n_ / 2;
+  gy0_ = floor_cell((map_T_base.y - anchor_.y) / res_) - n_ / 2;
+  origin_ = anchor_ + Vec2{static_cast<double>(gx0_) * res_, static_cast<double>(gy0_) * res_};
+
+  const std::size_t lasers = std::min(layout_.lasers.size(), static_cast<std::size_t>(kMaxLasers));
+  for (std::size_t i = 0; i < lasers; ++i) {
+    const Stamped<LaserFrame>& in = frame.lasers[i];
+    const LaserSpec& spec = layout_.lasers[i];
+    if (!in.received() || !std::isfinite(in.stamp) || !(in.stamp > last_laser_stamp_[i])) continue;
+    if (in.value.beam_count != spec.beam_count) {
+      status = Status::input_invalid_laser;
+      continue;
+    }
+    bool valid = true;
+    for (int b = 0; b < spec.beam_count; ++b) {
+      const float r = in.value.ranges[static_cast<std::size_t>(b)];
+      valid = valid && !std::isnan(r) && r >= 0.0f;
+    }
+    if (!valid) {
+      status = Status::input_invalid_laser;
+      continue;
+    }
+    last_laser_stamp_[i] = in.stamp;
+    const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
+    const Vec2 o = map_T_sensor.position();
+    for (int b = 0; b < spec.beam_count; ++b) {
+      const double r = in.value.ranges[static_cast<std::size_t>(b)];
+      if (r < spec.range_min_m) continue;  // below the minimum range: no information
+      const bool hit = r < spec.range_max_m;
+      const double a = map_T_sensor.yaw + spec.beam_angle(b);
+      const Vec2 end = o + Vec2{std::cos(a), std::sin(a)} * (hit ? r : spec.range_max_m);
+      if (config_.clear_along_beams) clear_ray(o, end);
+      if (hit) mark_hit(end, in.stamp);
+    }
+  }
+  if (config_.use_sonars) {
+    const std::size_t sonars = std::min(layout_.sonars.size(), static_cast<std::size_t>(kMaxSonars));
+    for (std::size_t i = 0; i < sonars; ++i) {
+      const Stamped<SonarReading>& in = frame.sonars[i];
+      const SonarSpec& spec = layout_.sonars[i];
+      if (!in.received() || !std::isfinite(in.stamp) || !(in.stamp > last_sonar_stamp_[i])) continue;
+      const double r = in.value.range;
+      if (std::isnan(r) || r < 0.0) {
+        status = Status::input_invalid_sonar;
+        continue;
+      }
+      last_sonar_stamp_[i] = in.stamp;
+      if (r < spec.range_min_m || r >= spec.range_max_m) continue;
+      // The echo may come from anywhere in the cone: mark the whole arc (conservative).
+      const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
+      const int samples = std::clamp(static_cast<int>(std::ceil(r * spec.cone_rad / (0.5 * res_))) + 1, 2, kMaxSonarArcSamples);
+      for (int k = 0; k < samples; ++k) {
+        const double a = map_T_sensor.yaw - 0.5 * spec.cone_rad + spec.cone_rad * k / (samples - 1);
+        mark_hit(map_T_sensor.position() + Vec2{std::cos(a), std::sin(a)} * r, in.stamp);
+      }
+    }
+  }
+
+  if (config_.use_bumpers && frame.contacts.received() && std::isfinite(frame.contacts.stamp) &&
+      frame.contacts.stamp > last_contact_stamp_) {
+    last_contact_stamp_ = frame.contacts.stamp;
+    const std::size_t bumpers = std::min(layout_.bumpers.size(), static_cast<std::size_t>(kMaxBumpers));
+    for (std::size_t i = 0; i < bumpers; ++i) {
+      if (!frame.contacts.value.bumpers[i]) continue;
+      // Something touches the shell there: a hit one cell outside the bumper, along its facing.
+      const Pose2 map_T_bumper = map_T_base * layout_.bumpers[i].base_T_sensor;
+      mark_hit(map_T_bumper.position() + map_T_bumper.rotate_vector({0.5 * res_, 0.0}), frame.contacts.stamp);
+    }
+  }
+
+  // The window's obstacles: prior cells plus undecayed live hits. Ring-buffer slots advance
+  // with the cell (no modulo per cell); an aligned prior is indexed directly.
+  int live = 0;
+  const std::int64_t n = n_;
+  const std::int64_t sx0 = ((gx0_ % n) + n) % n;
+  for (int j = 0; j < n_; ++j) {
+    const std::int64_t gy = gy0_ + j;
+    const std::int64_t sy = ((gy % n) + n) % n;
+    std::uint8_t* out = mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+    std::int64_t sx = sx0;
+    for (int i = 0; i < n_; ++i) {
+      const std::int64_t gx = gx0_ + i;
+      const auto s = static_cast<std::size_t>(sy * n + sx);
+      sx = sx + 1 == n ? 0 : sx + 1;
+      const bool hit = hit_key_[s] == key_of(gx, gy) && now - hit_time_[s] <= config_.hit_lifetime_s;
+      live += hit ? 1 : 0;
+      bool prior = false;
+      if (prior_aligned_) {
+        const std::int64_t pc = gx, pr = gy;  // the window shares the prior's lattice
+        if (pc >= 0 && pr >= 0 && pc < prior_.width() && pr < prior_.height()) {
+          const Cell c = prior_.at(static_cast<int>(pc), static_cast<int>(pr));
+          prior = c == Cell::occupied || (c == Cell::unknown && config_.unknown_is_obstacle);
+        } else {
+          prior = config_.unknown_is_obstacle;
+        }
+      } else if (has_prior_) {
+        prior = prior_obstacle(origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_});
+      }
+      out[i] = (hit || prior) ? 1 : 0;
+    }
+  }
+  live_count_ = live;
+  field_.rebuild_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
+  return status;
+}
+
+bool LocalClearanceMap::is_obstacle(int col, int row) const noexcept {
+  return clearance_detail::CellMask{mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}}.obstacle(col, row);
+}
+
+bool LocalClearanceMap::is_obstacle_at(Vec2 p) const noexcept {
+  const double c = std::floor((p.x - origin_.x) / res_), r = std::floor((p.y - origin_.y) / res_);
+  if (!(c >= 0.0 && r >= 0.0 && c < n_ && r < n_)) return true;
+  return is_obstacle(static_cast<int>(c), static_cast<int>(r));
+}
+
+ClearanceResult LocalClearanceMap::clearance(const Pose2& map_T_base) const noexcept {
+  if (!configured_ || !is_finite(map_T_base)) {
+    ClearanceResult r;
+    r.in_collision = true;
+    return r;
+  }
+  const clearance_detail::CellMask m{mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
+  return clearance_detail::query_clearance(m, field_, footprint_, map_T_base, config_.query_range_m);
+}
+
+bool LocalClearanceMap::in_collision(const Pose2& map_T_base) const noexcept {
+  if (!configured_ || !is_finite(map_T_base)) return true;
+  const clearance_detail::CellMask m{mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
+  return clearance_detail::query_collision(m, field_, footprint_, map_T_base);
+}
+
+SweepResult LocalClearanceMap::sweep(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame,
+                                     double max_distance_m) const noexcept {
+  if (!configured_ || !is_finite(map_T_base) || !is_finite(direction)) return SweepResult{};
+  const double cap = 0.5 * config_.size_m - footprint_.circumscribed_radius() - res_;
+  const clearance_detail::CellMask m{mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
+  return clearance_detail::query_sweep(m, footprint_, map_T_base, direction, frame, std::min(max_distance_m, cap));
+}
+
+}  // namespace walkmate

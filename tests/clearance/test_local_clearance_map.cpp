@@ -1,0 +1,229 @@
+// LocalClearanceMap: the prior map in the window equals the global exact queries; live laser and
+// sonar hits appear, decay, are cleared by later beams, and stay put while the window rolls.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "clearance/map_fixtures.hpp"
+#include "walkmate/clearance/footprint_clearance.hpp"
+#include "walkmate/clearance/local_clearance_map.hpp"
+#include "walkmate/core/error.hpp"
+
+namespace walkmate {
+namespace {
+
+// Ranges a laser of `layout` would measure at map_T_base in `world` (march in 5 mm steps).
+SensorFrame simulate(const OccupancyGrid& world, const SensorLayout& layout, const Pose2& map_T_base, double stamp) {
+  SensorFrame f;
+  for (std::size_t i = 0; i < layout.lasers.size(); ++i) {
+    const LaserSpec& s = layout.lasers[i];
+    const Pose2 m = map_T_base * s.base_T_sensor;
+    f.lasers[i].stamp = stamp;
+    f.lasers[i].value.beam_count = s.beam_count;
+    for (int b = 0; b < s.beam_count; ++b) {
+      const double a = m.yaw + s.beam_angle(b);
+      double r = s.range_min_m;
+      while (r < s.range_max_m && world.at_world(m.position() + Vec2{std::cos(a), std::sin(a)} * r) != Cell::occupied) r += 0.005;
+      f.lasers[i].value.ranges[static_cast<std::size_t>(b)] = static_cast<float>(std::min(r, s.range_max_m));
+    }
+  }
+  return f;
+}
+
+LocalClearanceConfig no_sonar() {
+  LocalClearanceConfig c;
+  c.use_sonars = false;
+  return c;
+}
+
+TEST(LocalClearanceMap, PriorOnlyEqualsTheGlobalExactQueries) {
+  const OccupancyGrid g = test::load_map("intel_lab");
+  const Footprint fp;
+  LocalClearanceConfig cfg;
+  FootprintClearance global;
+  ClearanceConfig gcfg;
+  gcfg.query_range_m = cfg.query_range_m;
+  global.configure(g, fp, gcfg);
+  LocalClearanceMap local;
+  local.configure(cfg, fp, pepper_sensor_layout(), &g);
+  std::mt19937 rng(81);
+  std::uniform_real_distribution<double> u(1.0, 28.0), yaw(-kPi, kPi), off(-0.3, 0.3);
+  int compared = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Pose2 p{u(rng), u(rng), yaw(rng)};
+    if (g.at_world(p.position()) != Cell::free) continue;
+    ASSERT_EQ(local.update(k * 0.02, p, SensorFrame{}), Status::ok);
+    ASSERT_EQ(local.live_cells(), 0);
+    const Pose2 q{p.x + off(rng), p.y + off(rng), yaw(rng)};  // the blender probes nearby poses
+    const ClearanceResult a = local.clearance(q), b = global.clearance(q);
+    ASSERT_EQ(a.beyond_range, b.beyond_range);
+    ASSERT_EQ(a.in_collision, b.in_collision);
+    if (!a.beyond_range) {
+      ASSERT_NEAR(a.distance, b.distance, 1e-9);
+    }
+    ASSERT_EQ(local.in_collision(q), global.in_collision(q));
+    const Vec2 d{std::cos(yaw(rng)), std::sin(yaw(rng))};
+    ASSERT_NEAR(local.sweep(q, d, DirectionFrame::map, 1.0).distance, global.sweep(q, d, DirectionFrame::map, 1.0).distance, 1e-9);
+    Vec2 ga, gb;
+    // Same cells, but the window's edge counts as an obstacle: equal where the field is not saturated by it.
+    if (global.field().distance_and_gradient(q.position(), gb) < 1.0) {
+      EXPECT_NEAR(local.distance_and_gradient(q.position(), ga), global.field().distance_and_gradient(q.position(), gb), 1e-5);
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+}
+
+// A free 10 x 10 m room (prior) and a "world" with a wall the prior does not know about.
+struct Room {
+  OccupancyGrid prior{200, 200, 0.05, Pose2{-5.0, -5.0, 0.0}, Cell::free};
+  OccupancyGrid world = prior;
+  Room() {
+    for (int r = 0; r < 200; ++r) world.set(120, r, Cell::occupied);  // x in [1.0, 1.05]
+  }
+};
+
+TEST(LocalClearanceMap, LaserHitsAppearDecayAndAreClearedByLaterBeams) {
+  Room room;
+  const SensorLayout layout = pepper_sensor_layout();
+  const Footprint fp;
+  LocalClearanceMap local;
+  local.configure(no_sonar(), fp, layout, &room.prior);
+  const Pose2 p{0.0, 0.0, 0.0};
+  ASSERT_EQ(local.update(0.0, p, SensorFrame{}), Status::ok);
+  EXPECT_TRUE(local.clearance(p).beyond_range);
+  // The front laser sees the wall 1 m ahead: the front face (x = 0.18) is ~0.82 m from it.
+  ASSERT_EQ(local.update(0.1, p, simulate(room.world, layout, p, 0.1)), Status::ok);
+  EXPECT_GT(local.live_cells(), 5);
+  const ClearanceResult c = local.clearance(p);
+  ASSERT_FALSE(c.beyond_range);
+  EXPECT_NEAR(c.distance, 0.82, 0.03);
+  EXPECT_GT(c.direction.x, 0.9);
+  const SweepResult s = local.sweep(p, {1.0, 0.0}, DirectionFrame::base, 2.0);
+  EXPECT_TRUE(s.hit);
+  EXPECT_NEAR(s.distance, c.distance, 0.02);
+  EXPECT_FALSE(local.sweep(p, {-1.0, 0.0}, DirectionFrame::base, 2.0).hit);
+  // Still there within the lifetime (no new frame), gone after it.
+  ASSERT_EQ(local.update(1.5, p, SensorFrame{}), Status::ok);
+  EXPECT_FALSE(local.clearance(p).beyond_range);
+  ASSERT_EQ(local.update(2.2, p, SensorFrame{}), Status::ok);
+  EXPECT_EQ(local.live_cells(), 0);
+  EXPECT_TRUE(local.clearance(p).beyond_range);
+  // Seen again, then the obstacle leaves (the person walked away): the next beams clear it.
+  ASSERT_EQ(local.update(2.3, p, simulate(room.world, layout, p, 2.3)), Status::ok);
+  EXPECT_GT(local.live_cells(), 5);
+  ASSERT_EQ(local.update(2.4, p, simulate(room.prior, layout, p, 2.4)), Status::ok);
+  EXPECT_EQ(local.live_cells(), 0);
+  EXPECT_TRUE(local.clearance(p).beyond_range);
+}
+
+// Obstacle cells of the window whose centre has this x (a wall column).
+int column_cells(const LocalClearanceMap& m, double x_centre) {
+  int n = 0;
+  for (int r = 0; r < m.cells_per_side(); ++r)
+    for (int c = 0; c < m.cells_per_side(); ++c)
+      if (m.is_obstacle(c, r) && std::fabs(m.window_origin().x + (c + 0.5) * 0.05 - x_centre) < 1e-6) ++n;
+  return n;
+}
+
+TEST(LocalClearanceMap, HitsStayInPlaceWhileTheWindowRolls) {
+  Room room;
+  const SensorLayout layout = pepper_sensor_layout();
+  LocalClearanceConfig cfg = no_sonar();
+  cfg.hit_lifetime_s = 100.0;
+  cfg.clear_along_beams = false;
+  LocalClearanceMap local;
+  local.configure(cfg, Footprint{}, layout, &room.prior);
+  const Pose2 p{0.0, 0.0, 0.0};
+  ASSERT_EQ(local.update(0.0, p, simulate(room.world, layout, p, 0.0)), Status::ok);
+  const int seen = local.live_cells();
+  ASSERT_GT(seen, 5);
+  EXPECT_EQ(column_cells(local, 1.025), seen);
+  // Backing away 1.7 m along -x: the wall (2.7 m ahead) is still inside the 6 m window.
+  const Pose2 q{-1.7, 0.1, 0.0};
+  ASSERT_EQ(local.update(0.5, q, SensorFrame{}), Status::ok);
+  EXPECT_NE(local.window_origin(), Vec2{});
+  EXPECT_EQ(local.live_cells(), seen);
+  EXPECT_EQ(column_cells(local, 1.025), seen);
+  // Far enough that the wall leaves the window, the robot sees another wall exactly one window
+  // width (120 cells) further: its hits take over the ring-buffer slots of the first wall.
+  const Pose2 far{-3.5, 0.0, kPi};
+  ASSERT_EQ(local.update(1.0, far, SensorFrame{}), Status::ok);
+  EXPECT_EQ(local.live_cells(), 0);
+  OccupancyGrid world2 = room.prior;
+  for (int r = 0; r < 200; ++r) world2.set(0, r, Cell::occupied);  // x in [-5.0, -4.95]
+  ASSERT_EQ(local.update(1.1, far, simulate(world2, layout, far, 1.1)), Status::ok);
+  EXPECT_GT(local.live_cells(), 5);
+  EXPECT_EQ(column_cells(local, -4.975), local.live_cells());
+  // Back at the start: the first wall's overwritten slots must not come back as ghosts; what is
+  // left of it (slots not reused) is exactly where it was.
+  ASSERT_EQ(local.update(1.5, p, SensorFrame{}), Status::ok);
+  EXPECT_LT(local.live_cells(), seen);
+  for (int r = 0; r < local.cells_per_side(); ++r) {
+    for (int c = 0; c < local.cells_per_side(); ++c) {
+      if (!local.is_obstacle(c, r)) continue;
+      const double x = local.window_origin().x + (c + 0.5) * 0.05;
+      EXPECT_NEAR(x, 1.025, 1e-6) << c << " " << r;
+    }
+  }
+}
+
+TEST(LocalClearanceMap, SonarEchoMarksItsArc) {
+  Room room;
+  SensorLayout layout = pepper_sensor_layout();
+  LocalClearanceMap local;
+  local.configure(LocalClearanceConfig{}, Footprint{}, layout, &room.prior);
+  SensorFrame f;
+  f.sonars[0].stamp = 0.0;
+  f.sonars[0].value.range = 0.8f;  // front sonar at x = 0.07: arc at 0.87 m ahead
+  ASSERT_EQ(local.update(0.0, {0, 0, 0}, f), Status::ok);
+  EXPECT_GT(local.live_cells(), 10);
+  EXPECT_TRUE(local.is_obstacle_at({0.0699 + 0.8, 0.0}));
+  const ClearanceResult c = local.clearance({0, 0, 0});
+  EXPECT_LT(c.distance, 0.8 + 0.07 - 0.18 + 0.01);
+}
+
+TEST(LocalClearanceMap, PressedBumperMarksContactAtTheShell) {
+  Room room;
+  LocalClearanceMap local;
+  local.configure(LocalClearanceConfig{}, Footprint{}, pepper_sensor_layout(), &room.prior);
+  SensorFrame f;
+  f.contacts.stamp = 0.0;
+  f.contacts.value.bumpers[2] = true;  // back bumper at (-0.251, 0), facing backwards
+  ASSERT_EQ(local.update(0.0, {0, 0, 0}, f), Status::ok);
+  EXPECT_EQ(local.live_cells(), 1);
+  const ClearanceResult c = local.clearance({0, 0, 0});
+  EXPECT_LT(c.distance, 0.01);  // touching (the cell overlaps the rear corner) or nearly
+  EXPECT_LT(c.direction.x, -0.5);
+  EXPECT_LT(local.sweep({0, 0, 0}, {-1.0, 0.0}, DirectionFrame::base, 1.0).distance, 0.01);
+  EXPECT_FALSE(local.sweep({0, 0, 0}, {1.0, 0.0}, DirectionFrame::base, 1.0).hit);
+}
+
+TEST(LocalClearanceMap, InvalidInputsAreReported) {
+  LocalClearanceMap local;
+  EXPECT_EQ(local.update(0.0, {0, 0, 0}, SensorFrame{}), Status::not_configured);
+  EXPECT_TRUE(local.in_collision({0, 0, 0}));
+  Room room;
+  const SensorLayout layout = pepper_sensor_layout();
+  local.configure(LocalClearanceConfig{}, Footprint{}, layout, nullptr);
+  EXPECT_EQ(local.update(std::nan(""), {0, 0, 0}, SensorFrame{}), Status::input_invalid_time);
+  EXPECT_EQ(local.update(0.0, {std::nan(""), 0, 0}, SensorFrame{}), Status::input_invalid_odometry);
+  SensorFrame f = simulate(room.world, layout, {0, 0, 0}, 0.1);
+  f.lasers[1].value.ranges[3] = std::nanf("");
+  EXPECT_EQ(local.update(0.1, {0, 0, 0}, f), Status::input_invalid_laser);
+  EXPECT_GT(local.live_cells(), 5);  // the valid front laser still counted
+  f.lasers[0].stamp = 0.2;
+  f.lasers[0].value.beam_count = 7;
+  EXPECT_EQ(local.update(0.2, {0, 0, 0}, f), Status::input_invalid_laser);
+  SensorFrame s;
+  s.sonars[1].stamp = 0.3;
+  s.sonars[1].value.range = -1.0f;
+  EXPECT_EQ(local.update(0.3, {0, 0, 0}, s), Status::input_invalid_sonar);
+  LocalClearanceConfig bad;
+  bad.query_range_m = 5.0;
+  EXPECT_FALSE(check(bad).empty());
+  EXPECT_THROW(local.configure(bad, Footprint{}, layout, nullptr), InputError);
+}
+
+}  // namespace
+}  // namespace walkmate
