@@ -19,6 +19,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(WalkmateDependencies)   # Eigen, OctoMap, FCL, libccd, NLopt, OMPL (wrapped), yaml-cpp
 include(WalkmateModules)        # walkmate_add_module(), walkmate_add_test()
+include(WalkmateFuzz)           # WALKMATE_FUZZ: libFuzzer harnesses in fuzz/ (clang)
 
 # Compile options for walkmate's own targets only; dependency headers come in as SYSTEM.
 add_library(walkmate_warnings INTERFACE)

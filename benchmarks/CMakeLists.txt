@@ -11,6 +11,12 @@ target_include_directories(walkmate-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(walkmate-bench PRIVATE WALKMATE_VERSION="${PROJECT_VERSION}"
   WALKMATE_DEFAULT_SUITE="${PROJECT_SOURCE_DIR}/maps/scenarios")
 install(TARGETS walkmate-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(WALKMATE_BUILD_TESTS)
+  add_test(NAME bench_cli_exit_codes COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:walkmate-bench>
+    -DSUITE=${PROJECT_SOURCE_DIR}/maps/scenarios -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_exit_codes
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_exit_codes.cmake)
+  set_tests_properties(bench_cli_exit_codes PROPERTIES TIMEOUT 300 LABELS bench)
+endif()
 
 # walkmate_add_micro_benchmark(<name> MODULES <module>... SOURCES <files>)
 #   A Google Benchmark executable over the object files of the modules it measures.
@@ -28,9 +34,27 @@ endfunction()
 
 walkmate_add_micro_benchmark(bench_compliance MODULES core SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_compliance.cpp)
 walkmate_add_micro_benchmark(bench_blending MODULES blending SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_blending.cpp)
+# walkmate-bench-planning: the corridor planner over the six real maps (issue 8); --full for
+# the long run, --log-dir for OMPL benchmark logs (Planner Arena).
+walkmate_module_closure(planning_bench_modules planning)
+file(GLOB planning_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planning/*.cpp)
+add_executable(walkmate-bench-planning ${planning_bench_sources})
+foreach(m IN LISTS planning_bench_modules)
+  target_link_libraries(walkmate-bench-planning PRIVATE walkmate_${m})
+endforeach()
+target_link_libraries(walkmate-bench-planning PRIVATE walkmate_warnings CLI11::CLI11 walkmate::ompl)
+target_compile_definitions(walkmate-bench-planning PRIVATE WALKMATE_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+if(WALKMATE_BUILD_TESTS)
+  # The default run (100 pairs per map, about 10 s) as a CI check of success rate, path length
+  # and clearance; the timing goal is judged by running the program itself (not under CI load).
+  add_test(NAME bench_planning_maps COMMAND walkmate-bench-planning --ignore-time)
+  set_tests_properties(bench_planning_maps PROPERTIES TIMEOUT 120 LABELS "planning;benchmark")
+endif()
 walkmate_add_micro_benchmark(bench_follow MODULES follow scenario SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_follow.cpp)
 walkmate_add_micro_benchmark(bench_perception MODULES perception SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_perception.cpp)
 walkmate_add_micro_benchmark(bench_safety MODULES safety SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_safety.cpp)
 walkmate_add_micro_benchmark(bench_clearance MODULES clearance SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_clearance.cpp)
 walkmate_add_micro_benchmark(bench_intent MODULES intent body SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_intent.cpp)
+walkmate_add_micro_benchmark(bench_sim MODULES bench SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_sim.cpp)
+target_compile_definitions(bench_sim PRIVATE WALKMATE_BENCH_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 # <- further micro benchmarks go here

@@ -24,6 +24,8 @@ control:
   stop_distance_m: 0.10  # ALMotion's tangential security distance
   horizon_s: 0.6         # clearance prediction horizon of the blend
 
-backward_enabled: false  # the medical team asked for no backward motion
-east_west: rotate        # rotate (patients' preference) | translate
-sensor_layout: pepper_sensors.yaml   # relative to this file; empty = built-in Pepper layout
+sensor_layout: pepper_sensors.yaml        # relative to this file; empty = built-in Pepper layout
+# Per-patient options (input joints and gains, reversed orientation for front-shoulder pushing,
+# backward motion (off by default), rotation or lateral for east/west) live in the patient's
+# profile; empty = the default profile.
+patient_profile: patients/example.yaml

@@ -28,6 +28,10 @@ walkmate_add_module_tests(planning)
 walkmate_add_module_tests(follow MODULES scenario)
 walkmate_add_module_tests(bench)
 walkmate_add_module_tests(controller MODULES body)
+walkmate_add_module_tests(session)
+# Reproducers of what the fuzzers (fuzz/) found, replayed through the parsers they broke.
+file(GLOB regression_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.cpp")
+walkmate_add_test(test_regressions MODULES map SOURCES ${regression_sources} LABELS regressions)
 # <- further module test suites go here
 
 # Packaging: install into a scratch prefix, then build a tiny consumer with find_package(walkmate).

@@ -1,6 +1,8 @@
 // walkmate-bench: the corridor benchmark CLI (see spec/scenarios.md and the README).
 #include <cstdio>
+#include <algorithm>
 #include <exception>
+#include <thread>
 
 #include "commands.hpp"
 
@@ -10,15 +12,18 @@ int run_cli(int argc, const char* const* argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   walkmate::bench::add_validate_command(app, &exit_code);
+  walkmate::bench::add_run_command(app, &exit_code);
+  walkmate::bench::add_map_from_log_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (app.get_subcommands().empty()) {
-    // No subcommand: validate the default suite (until `run` exists, see README).
-    const char* args[] = {argv[0], "validate", WALKMATE_DEFAULT_SUITE};
-    return run_cli(3, args);
+    // No subcommand: run the default suite shipped in maps/scenarios with a summary table,
+    // on every core, results in ./walkmate-bench-results.
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    return walkmate::bench::run_suite({WALKMATE_DEFAULT_SUITE}, "walkmate-bench-results", static_cast<int>(cores), {});
   }
   return exit_code;
 }

@@ -19,6 +19,9 @@ std::string check(const BlendConfig& c) {
   if (std::string m = check(c.limits); !m.empty()) return "blend." + m;
   if (std::string m = check(c.compliance); !m.empty()) return "blend." + m;
   if (!in(c.smoothing_weight, 0.0, 100.0)) return bad("smoothing_weight", c.smoothing_weight, "must be in [0, 100]");
+  if (!in(c.lateral_correction_mps, 0.0, 0.2)) {
+    return bad("lateral_correction_mps", c.lateral_correction_mps, "must be in [0, 0.2] m/s");
+  }
   if (!in(c.angular_radius_m, 1e-3, 2.0) ) return bad("angular_radius_m", c.angular_radius_m, "must be in [0.001, 2] m");
   if (!in(c.horizon_s, 1e-3, 10.0)) return bad("horizon_s", c.horizon_s, "must be in [0.001, 10] s");
   // While the clearance rule is active its bound (d - d_stop) / T falls at v / T per second;

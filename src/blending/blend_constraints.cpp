@@ -47,10 +47,10 @@ void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool wi
     s.add_plane({0.0, 1.0}, vp.y + dv, ActiveConstraint::acceleration);
     s.add_plane({0.0, -1.0}, -vp.y + dv, ActiveConstraint::acceleration);
   }
-  if (!c.allow_backward) s.add_plane({-1.0, 0.0}, 0.0, ActiveConstraint::backward);
+  if (!c.allow_backward) s.add_plane({c.reversed ? 1.0 : -1.0, 0.0}, 0.0, ActiveConstraint::backward);
   if (!c.allow_lateral) {
-    s.add_plane({0.0, 1.0}, 0.0, ActiveConstraint::lateral);
-    s.add_plane({0.0, -1.0}, 0.0, ActiveConstraint::lateral);
+    s.add_plane({0.0, 1.0}, c.lateral_correction_mps, ActiveConstraint::lateral);
+    s.add_plane({0.0, -1.0}, c.lateral_correction_mps, ActiveConstraint::lateral);
   }
 
   const double d = in.clearance_m;

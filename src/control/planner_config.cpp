@@ -57,13 +57,16 @@ PlannerConfig parse_planner_config(const std::string& yaml_text, const std::stri
     c.control.horizon_s = s->number_in("horizon_s", c.control.horizon_s, 0.02, 5.0);
     s->finish();
   }
-  c.backward_enabled = f.flag("backward_enabled", c.backward_enabled);
-  c.east_west = f.choice("east_west", "rotate", {"rotate", "translate"}) == "rotate" ? EastWestMapping::rotate
-                                                                                     : EastWestMapping::translate;
-  c.sensor_layout = f.text("sensor_layout", "");
-  if (!c.sensor_layout.empty() && std::filesystem::path(c.sensor_layout).is_relative()) {
-    c.sensor_layout = (std::filesystem::path(name).parent_path() / c.sensor_layout).lexically_normal().string();
-  }
+  // Relative paths inside the file are relative to the file's folder.
+  const auto resolve = [&](const std::string& key) {
+    std::string v = f.text(key, "");
+    if (!v.empty() && std::filesystem::path(v).is_relative()) {
+      v = (std::filesystem::path(name).parent_path() / v).lexically_normal().string();
+    }
+    return v;
+  };
+  c.sensor_layout = resolve("sensor_layout");
+  c.patient_profile = resolve("patient_profile");
   f.finish();
   if (std::string e = check(c); !e.empty()) throw InputError(name, "", "", e);
   return c;

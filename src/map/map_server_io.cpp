@@ -1,4 +1,5 @@
 // ROS map_server maps: YAML metadata plus a PGM raster.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -60,6 +61,20 @@ Raster read_pgm(const std::string& file) {
   if (r.maxval > 65535) throw InputError(file, "maxval", std::to_string(r.maxval), "must be at most 65535");
   const std::size_t n = static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height);
   if (n > 400u * 1000u * 1000u) throw InputError(file, "size", std::to_string(n), "image is implausibly large");
+  // The header alone must not decide how much memory we take: a few bytes claiming 20000 x
+  // 20000 would allocate gigabytes (found by fuzz_map_server; tests/regressions). Every pixel needs at least one
+  // byte of the file (two in a 16-bit P5, a digit in P2), so a shorter file is truncated.
+  const std::size_t min_bytes = magic == "P5" && r.maxval > 255 ? 2 * n : n;
+  const std::size_t p5_separator = magic == "P5" ? 1 : 0;  // the one whitespace byte after maxval
+  const std::size_t header_end = static_cast<std::size_t>(static_cast<std::streamoff>(in.tellg())) + p5_separator;
+  std::error_code size_error;
+  const std::uintmax_t file_bytes = fs::file_size(file, size_error);
+  const std::uintmax_t raster_bytes = size_error ? 0 : file_bytes - std::min<std::uintmax_t>(file_bytes, header_end);
+  if (raster_bytes < min_bytes) {
+    throw InputError(file, "raster", std::to_string(raster_bytes) + " bytes",
+                     "truncated: the header claims " + std::to_string(r.width) + " x " + std::to_string(r.height) +
+                         " pixels, at least " + std::to_string(min_bytes) + " bytes");
+  }
   r.values.resize(n);
   if (magic == "P5") {
     in.get();  // the single whitespace byte after maxval

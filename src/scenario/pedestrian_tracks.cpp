@@ -41,9 +41,13 @@ PedestrianTracks load_pedestrian_tracks(const std::string& path) {
 }
 
 ReplayedTrack::ReplayedTrack(const std::vector<TrackSample>& samples, double frame_dt, double time_scale,
-                             const Pose2& transform) {
+                             const Pose2& transform)
+    : ReplayedTrack(samples, frame_dt, time_scale, transform, samples.empty() ? 0.0 : samples.front().frame) {}
+
+ReplayedTrack::ReplayedTrack(const std::vector<TrackSample>& samples, double frame_dt, double time_scale,
+                             const Pose2& transform, double origin_frame) {
   if (samples.empty()) return;
-  const double first = samples.front().frame;
+  const double first = origin_frame;
   times_.reserve(samples.size());
   positions_.reserve(samples.size());
   for (const TrackSample& s : samples) {

@@ -1,12 +1,14 @@
 #include "walkmate/scenario/scenario.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "core/yaml_fields.hpp"
 #include "walkmate/core/error.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
+#include "walkmate/scenario/crowd.hpp"
 #include "walkmate/scenario/pedestrian_tracks.hpp"
 
 namespace walkmate {
@@ -103,6 +105,42 @@ UserSpec read_user(const yaml::Fields& f, const std::string& scenario_path) {
   return u;
 }
 
+// crowd (optional extension, issue 9): a recorded scene's other pedestrians as moving discs.
+//   crowd: {file: ../pedestrians/biwi_hotel.txt, frame_dt: 0.04, time_scale: 5.0,
+//           transform: {x, y, yaw}, start_frame: 780, radius: 0.25, exclude: [12],
+//           max_people: 40, within_m: 10}
+// file, frame_dt, time_scale and transform default to user.track's (file is required without
+// one); start_frame defaults to the user's first frame (else the file's first); every other
+// pedestrian of the file is in the crowd unless exclude / within_m (closest approach to the user
+// at the same recorded time) / max_people (nearest first) leave them out.
+CrowdSpec read_crowd(const yaml::Fields& f, const std::string& scenario_path, const std::optional<TrackSpec>& track) {
+  CrowdSpec c;
+  if (track) {
+    c.file = track->file;
+    c.frame_dt = track->frame_dt;
+    c.time_scale = track->time_scale;
+    c.transform = track->transform;
+  }
+  c.file = track ? f.text("file", c.file) : f.text("file");
+  if (c.file.empty()) f.fail("file", "", "must not be empty");
+  c.path = resolve(scenario_path, c.file);
+  c.frame_dt = f.number_in("frame_dt", c.frame_dt, 1e-6, 10.0);
+  c.time_scale = f.number_in("time_scale", c.time_scale, 1e-3, 1000.0);
+  if (auto tf = f.optional_map("transform")) c.transform = read_pose(*tf, false);
+  c.start_frame = f.optional_number("start_frame");
+  c.radius = f.number_in("radius", 0.25, 0.05, 1.0);
+  if (f.has("exclude")) {
+    for (const double id : f.numbers("exclude")) {
+      if (id != std::floor(id)) f.fail("exclude", std::to_string(id), "pedestrian ids are whole numbers");
+      c.exclude.push_back(static_cast<long long>(id));
+    }
+  }
+  if (f.has("max_people")) c.max_people = f.integer_in("max_people", 1, 1, 100000);
+  if (f.has("within_m")) c.within_m = f.number_in("within_m", 0.0, 1000.0);
+  f.finish();
+  return c;
+}
+
 ObstacleSpec read_obstacle(const yaml::Fields& f) {
   ObstacleSpec o;
   const std::string type = f.choice("type", {"box", "cylinder", "moving"});
@@ -178,6 +216,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& path) {
   s.seed = static_cast<std::uint64_t>(f.integer_in("seed", 0, 0, (1LL << 53)));
   if (auto u = f.optional_map("user")) s.user = read_user(*u, path);
   for (const yaml::Fields& o : f.maps("obstacles")) s.obstacles.push_back(read_obstacle(o));
+  if (auto c = f.optional_map("crowd")) s.crowd = read_crowd(*c, path, s.user.track);
   if (auto l = f.optional_map("limits")) {
     s.limits.max_speed = l->number_in("max_speed", 0.35, 0.01, 0.83);
     s.limits.max_accel = l->number_in("max_accel", 0.3, 0.01, 3.0);
@@ -272,6 +311,12 @@ std::vector<std::string> validate_scenario(const std::string& path) {
         throw InputError(path, "user.track.id", std::to_string(s.user.track->id),
                          "the recorded track has fewer than 2 samples");
       }
+    }
+    if (s.crowd) {
+      if (!fs::exists(s.crowd->path)) {
+        throw InputError(path, "crowd.file", s.crowd->file, "the pedestrian file " + s.crowd->path + " does not exist");
+      }
+      (void)load_crowd(s);  // reads the file, checks the excluded ids and that somebody is left
     }
   } catch (const InputError& e) {
     problems.push_back(e.what());

@@ -5,6 +5,22 @@
 // __libc_* entry points, so include it in exactly one source file per test executable.
 #include <cstddef>
 
+// Under ASan/TSan the sanitizer runtime owns malloc (its interceptors allocate from its own
+// heap), so forwarding to glibc's __libc_* would hand sanitizer blocks to glibc's free and
+// crash. There the replacements are left out, nothing is counted, and the tests that assert
+// allocation counts skip themselves (kMallocCounterActive is false).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define WALKMATE_MALLOC_COUNTER_ACTIVE 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define WALKMATE_MALLOC_COUNTER_ACTIVE 0
+#endif
+#endif
+#ifndef WALKMATE_MALLOC_COUNTER_ACTIVE
+#define WALKMATE_MALLOC_COUNTER_ACTIVE 1
+#endif
+
+#if WALKMATE_MALLOC_COUNTER_ACTIVE
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t n, std::size_t size);
@@ -12,8 +28,10 @@ void* __libc_realloc(void* p, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 void __libc_free(void* p);
 }
+#endif
 
 namespace walkmate::test {
+inline constexpr bool kMallocCounterActive = WALKMATE_MALLOC_COUNTER_ACTIVE != 0;
 inline thread_local long* malloc_counter_target = nullptr;
 
 /// Counts this thread's allocations between construction and destruction.
@@ -34,6 +52,7 @@ inline void note_allocation() {
 }
 }  // namespace walkmate::test
 
+#if WALKMATE_MALLOC_COUNTER_ACTIVE
 extern "C" {
 void* malloc(std::size_t size) {
   walkmate::test::note_allocation();
@@ -62,3 +81,4 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 void free(void* p) { __libc_free(p); }
 }
+#endif  // WALKMATE_MALLOC_COUNTER_ACTIVE

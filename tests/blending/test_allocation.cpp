@@ -25,6 +25,7 @@ BlendInput random_input(std::mt19937_64& rng) {
 }
 
 TEST(BlendAllocation, CounterSeesAllocations) {
+  if (!test::kMallocCounterActive) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   test::MallocCounter counter;
   // Through a volatile function pointer so that the compiler cannot elide the pair.
   void* (*volatile allocate)(std::size_t) = std::malloc;
@@ -36,6 +37,7 @@ TEST(BlendAllocation, CounterSeesAllocations) {
 }
 
 TEST(BlendAllocation, ExactSolverNeverAllocates) {
+  if (!test::kMallocCounterActive) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   for (const bool lateral : {true, false}) {
     BlendConfig cfg;
     cfg.allow_lateral = lateral;
@@ -57,6 +59,7 @@ TEST(BlendAllocation, ExactSolverNeverAllocates) {
 }
 
 TEST(BlendAllocation, NloptSlsqpAllocatesPerCall) {
+  if (!test::kMallocCounterActive) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   BlendConfig cfg;
   cfg.solver = BlendSolver::slsqp;
   Blender b;

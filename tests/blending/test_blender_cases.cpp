@@ -158,6 +158,28 @@ TEST_P(BlendCase, BackwardOff) {
   EXPECT_EQ(out.active_constraint, ActiveConstraint::backward);
 }
 
+TEST_P(BlendCase, BackwardOffWhenReversedForbidsBasePlusX) {
+  // A front-shoulder pusher stands in front: the person's "backward" is the base's +x.
+  BlendConfig cfg;
+  cfg.allow_backward = false;
+  cfg.reversed = true;
+  const auto forward = run(cfg, free_input({-0.2, 0.0, 0.0}, {}));  // toward the person's front
+  EXPECT_LT(forward.command.vx, -1e-3);
+  const auto backward = run(cfg, free_input({0.2, 0.0, 0.0}, {}));
+  EXPECT_NEAR(backward.command.vx, 0.0, 1e-9);
+  EXPECT_EQ(backward.active_constraint, ActiveConstraint::backward);
+}
+
+TEST_P(BlendCase, LateralOffStillAllowsASmallCorrectiveSlide) {
+  BlendConfig cfg;
+  cfg.allow_lateral = false;
+  cfg.lateral_correction_mps = 0.05;
+  // Already sliding at 0.05 m/s (so the acceleration limit does not bind first).
+  const auto out = run(cfg, free_input({0.0, 0.2, 0.0}, {0.0, 0.05, 0.0}));
+  EXPECT_LE(std::fabs(out.command.vy), 0.05 + 1e-9);
+  EXPECT_EQ(out.active_constraint, ActiveConstraint::lateral);
+}
+
 TEST_P(BlendCase, LateralOffKeepsTurning) {
   // u*_y = 0.2 / 1.2 = 0.167 is removed; omega: u* = 0.5 / 1.2 -> 0.015 (yaw acceleration).
   BlendConfig cfg;

@@ -26,8 +26,7 @@ TEST(PlannerConfig, TheShippedExampleLoadsWithTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(c.limits.max_speed, 0.35);
   EXPECT_DOUBLE_EQ(c.limits.max_accel, 0.3);
   EXPECT_DOUBLE_EQ(c.control.rate_hz, 50.0);
-  EXPECT_FALSE(c.backward_enabled);
-  EXPECT_EQ(c.east_west, EastWestMapping::rotate);
+  EXPECT_NE(c.patient_profile.find("config/patients/example.yaml"), std::string::npos) << c.patient_profile;
   EXPECT_NE(c.sensor_layout.find("config/pepper_sensors.yaml"), std::string::npos) << c.sensor_layout;
 }
 
@@ -52,8 +51,7 @@ TEST(PlannerConfig, OutOfRangeValueIsNamed) {
   const std::string e = error_of("limits: {max_speed: 0.8}\n");
   EXPECT_NE(e.find("limits.max_speed = '0.8'"), std::string::npos) << e;
   EXPECT_NE(e.find("[0.01, 0.55]"), std::string::npos) << e;
-  EXPECT_NE(error_of("backward_enabled: maybe\n").find("expected true or false"), std::string::npos);
-  EXPECT_NE(error_of("east_west: sideways\n").find("rotate | translate"), std::string::npos);
+  EXPECT_NE(error_of("sensor_layout: [a, b]\n").find("expected text"), std::string::npos);
 }
 
 TEST(PlannerConfig, InvalidComplianceIsNamed) {

@@ -64,7 +64,10 @@ TEST(SafetyRandom, InvariantsOverHalfAMillionCycles) {
     violations += bad;
   }
   EXPECT_EQ(violations, 0);
-  EXPECT_EQ(allocations, 0);
+  // The sanitizer owns malloc there and nothing is counted; the invariants above still run.
+  if (test::kMallocCounterActive) {
+    EXPECT_EQ(allocations, 0);
+  }
   EXPECT_GT(stops, 1000);
   std::printf("safety: 500000 cycles, %.2f%% stop cycles\n", 100.0 * static_cast<double>(stops) / 500000.0);
 }

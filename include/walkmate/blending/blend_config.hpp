@@ -39,8 +39,17 @@ struct BlendConfig {
                                   ///< the trial's limits). Then the braking distance is covered too.
   double stop_distance_m = 0.10;  ///< d_stop >= 0: no motion toward an obstacle closer than this
   AccelMode accel_mode = AccelMode::norm;
-  bool allow_backward = true;     ///< false: vx >= 0 (the medical team's request, finding 2)
-  bool allow_lateral = true;      ///< false: vy = 0 (east/west mapped to turning, finding 1)
+  bool allow_backward = true;     ///< false: no motion toward the person (finding 2): vx >= 0,
+                                  ///< or vx <= 0 when `reversed`
+  bool reversed = false;          ///< the person pushes the front shoulders: the base drives
+                                  ///< reversed (finding 3), so "backward" is base +x
+  bool allow_lateral = true;      ///< false: |vy| <= lateral_correction_mps (east/west mapped to
+                                  ///< turning, finding 1)
+  /// With allow_lateral false, the robot may still slide sideways this much on its own (m/s,
+  /// >= 0, default 0: none) to keep clear of a wall it passes; the person's sideways push never
+  /// translates the base (the intent maps it to turning). Without it a wall whose nearest point
+  /// lies slightly ahead caps the forward speed near zero (the directional rule) in corridors.
+  double lateral_correction_mps = 0.0;
   BlendSolver solver = BlendSolver::exact;
   int max_evaluations = 60;       ///< SLSQP hard budget (objective evaluations), >= 1
   double max_time_s = 0.002;      ///< SLSQP hard wall-clock budget (s), > 0

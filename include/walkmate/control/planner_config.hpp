@@ -9,8 +9,6 @@
 
 namespace walkmate {
 
-enum class EastWestMapping { rotate, translate };
-
 struct ControlLoopConfig {
   double rate_hz = 50.0;            ///< Pepper's ALMotion cycle
   double stop_distance_m = 0.10;    ///< ALMotion's tangential security distance default
@@ -21,9 +19,11 @@ struct PlannerConfig {
   ComplianceParams compliance;
   MotionLimits limits;
   ControlLoopConfig control;
-  bool backward_enabled = false;                     ///< off by default (medical team's request)
-  EastWestMapping east_west = EastWestMapping::rotate; ///< the patients' preference
-  std::string sensor_layout;  ///< path of a sensor layout file; empty: Pepper's built-in layout
+  /// Path of a sensor layout file; empty: Pepper's built-in layout.
+  std::string sensor_layout;
+  /// Path of the patient profile (input joints and gains, reversed orientation, backward motion,
+  /// rotation or lateral for east/west); empty: the default profile (backward off, rotation).
+  std::string patient_profile;
 };
 
 /// Empty when valid; else "section.key = value: rule".

@@ -30,6 +30,10 @@ class ReplayedTrack {
  public:
   ReplayedTrack() = default;
   ReplayedTrack(const std::vector<TrackSample>& samples, double frame_dt, double time_scale, const Pose2& transform);
+  /// Same on a clock shared by a scene's pedestrians: t = (frame - origin_frame) * frame_dt *
+  /// time_scale (a crowd's members start at their own times).
+  ReplayedTrack(const std::vector<TrackSample>& samples, double frame_dt, double time_scale, const Pose2& transform,
+                double origin_frame);
 
   bool empty() const noexcept { return times_.empty(); }
   double start_time() const noexcept { return times_.empty() ? 0.0 : times_.front(); }

@@ -29,6 +29,25 @@ struct TrackSpec {
   Pose2 transform{};         ///< recorded (x, y) rotated by yaw, then shifted
 };
 
+/// Extension (issue 9): a recorded scene's other pedestrians brought in as moving obstacles.
+/// Each is a disc that replays its walk on the scene's clock (time 0 = start_frame, reached
+/// when the person starts walking), present only while its recording runs. Defaults come from
+/// user.track when one is given.
+struct CrowdSpec {
+  std::string file;                    ///< as written (default: user.track.file)
+  std::string path;                    ///< resolved against the scenario's folder
+  double frame_dt = 0.04;              ///< default: user.track.frame_dt
+  double time_scale = 1.0;             ///< default: user.track.time_scale
+  Pose2 transform{};                   ///< default: user.track.transform
+  std::optional<double> start_frame;   ///< recording frame at the scene's time 0 (default: the
+                                       ///< user's track's first frame, else the file's first)
+  double radius = 0.25;                ///< each pedestrian's body (m)
+  std::vector<long long> exclude;      ///< ids left out (the user's own id always is)
+  std::optional<long long> max_people; ///< keep at most this many (nearest to the user first)
+  std::optional<double> within_m;      ///< keep only those who come this close to the user at
+                                       ///< the same recorded time (needs user.track)
+};
+
 struct UserSpec {
   UserProfile profile = UserProfile::steady;
   double force_scale = 1.0;            ///< multiplies the profile's push force
@@ -85,6 +104,7 @@ struct Scenario {
   std::uint64_t seed = 0;
   UserSpec user;
   std::vector<ObstacleSpec> obstacles;
+  std::optional<CrowdSpec> crowd;  ///< extension: a recorded scene's other pedestrians
   LimitsSpec limits;
   std::vector<FaultSpec> faults;
   ExpectSpec expect;

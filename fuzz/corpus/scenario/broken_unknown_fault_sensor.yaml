@@ -1,0 +1,7 @@
+version: 1
+name: bad_fault
+map: ../../../../maps/g4s_office.yaml
+start: {x: 12.73, y: 20.48}
+mode: assisted
+route: [{x: 13, y: 20}]
+faults: [{sensor: lidar_top, from: 1, to: 2, kind: dropout}]

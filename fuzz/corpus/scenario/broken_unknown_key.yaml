@@ -1,0 +1,7 @@
+version: 1
+name: typo
+map: ../../../../maps/g4s_office.yaml
+start: {x: 12.73, y: 20.48}
+mode: assisted
+route: [{x: 13, y: 20}]
+goal_tolerence: 0.3

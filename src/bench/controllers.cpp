@@ -1,0 +1,126 @@
+// The controllers the benchmark can run, built from a scenario. The therapist has unlocked
+// motion before the run starts (intent supervision.start_locked = false) and nobody touches the
+// robot during its first second (the estimator's no-touch calibration; the simulated person
+// starts pushing after SimConfig::person_start_s).
+#include <functional>
+#include <utility>
+
+#include "walkmate/bench/runner.hpp"
+#include "walkmate/control/baseline_controllers.hpp"
+#include "walkmate/controller/shared_controller.hpp"
+#include "walkmate/core/error.hpp"
+
+namespace walkmate::bench {
+
+namespace {
+
+intent::PatientProfile profile_for(const Scenario& s) {
+  intent::PatientProfile p;
+  p.name = to_string(s.user.profile);
+  switch (s.user.contact) {
+    case Contact::back:
+      p.contact = intent::ContactPoint::back;
+      break;
+    case Contact::front_shoulders:
+      p.contact = intent::ContactPoint::front_shoulders;
+      p.reversed = true;  // the person stands in front: the base drives reversed (finding 3)
+      break;
+    case Contact::neck:
+      // The hemiplegic patient's neck input (finding 4): the head joints carry the push.
+      p.contact = intent::ContactPoint::neck;
+      for (std::size_t j = 0; j < p.inputs.size(); ++j) p.inputs[j].enabled = false;
+      p.inputs[static_cast<std::size_t>(JointId::head_pitch)].enabled = true;
+      p.inputs[static_cast<std::size_t>(JointId::head_yaw)].enabled = true;
+      break;
+  }
+  return p;
+}
+
+BaselineConfig baseline_config(const ControllerSetup& setup) {
+  BaselineConfig c;
+  c.limits.max_speed = setup.scenario.limits.max_speed;
+  c.limits.max_accel = setup.scenario.limits.max_accel;
+  c.intent.limits = c.limits;
+  c.intent.supervision.start_locked = false;
+  c.profile = profile_for(setup.scenario);
+  c.layout = setup.layout;
+  c.follower.follow.max_speed_mps = c.limits.max_speed;
+  return c;
+}
+
+SharedControllerConfig blend_config(const ControllerSetup& setup) {
+  const BaselineConfig b = baseline_config(setup);
+  SharedControllerConfig c;
+  switch (setup.scenario.mode) {
+    case Mode::assisted: c.mode = ControlMode::assisted; break;
+    case Mode::non_assisted: c.mode = ControlMode::non_assisted; break;
+    case Mode::follow: c.mode = ControlMode::follow; break;
+  }
+  c.planner.limits = b.limits;
+  c.intent = b.intent;
+  c.patient = b.profile;
+  c.layout = b.layout;
+  c.follower = b.follower;
+  return c;
+}
+
+struct Entry {
+  std::string name;
+  ControllerFactory make;
+};
+
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      {"blend",
+       [](const ControllerSetup& s) {
+         auto c = std::make_unique<SharedController>();
+         c->configure(blend_config(s), std::make_shared<const OccupancyGrid>(s.prior_map));
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
+      {"non_assisted",
+       [](const ControllerSetup& s) {
+         auto c = std::make_unique<NonAssistedController>();
+         c->configure(baseline_config(s));
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
+      {"reactive",
+       [](const ControllerSetup& s) {
+         auto c = std::make_unique<ReactiveController>();
+         c->configure(baseline_config(s), s.prior_map);
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
+      {"follow_reactive",
+       [](const ControllerSetup& s) {
+         auto c = std::make_unique<FollowReactiveController>();
+         c->configure(baseline_config(s), s.prior_map);
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
+  };
+  return entries;
+}
+
+}  // namespace
+
+std::vector<std::string> controller_names() {
+  std::vector<std::string> n;
+  for (const Entry& e : registry()) n.push_back(e.name);
+  return n;
+}
+
+std::unique_ptr<Controller> make_controller(const std::string& name, const ControllerSetup& setup) {
+  for (const Entry& e : registry()) {
+    if (e.name == name) return e.make(setup);
+  }
+  std::string list;
+  for (const Entry& e : registry()) list += (list.empty() ? "" : " | ") + e.name;
+  throw InputError("", "controller", name, "unknown controller; expected one of: " + list);
+}
+
+std::string default_controller(const Scenario& s) {
+  // The shared controller runs every mode (its non_assisted loop is the study's); the
+  // baselines are for comparison (--controller).
+  (void)s;
+  return "blend";
+}
+
+}  // namespace walkmate::bench

@@ -1,0 +1,296 @@
+#include "walkmate/controller/shared_controller.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "walkmate/blending/blender.hpp"
+#include "walkmate/clearance/distance_field.hpp"
+#include "walkmate/core/compliance.hpp"
+#include "walkmate/core/error.hpp"
+#include "walkmate/planning/corridor_planner.hpp"
+#include "walkmate/safety/safety_monitor.hpp"
+
+namespace walkmate {
+
+const char* to_string(ControlMode m) noexcept {
+  switch (m) {
+    case ControlMode::assisted: return "assisted";
+    case ControlMode::non_assisted: return "non_assisted";
+    case ControlMode::follow: return "follow";
+  }
+  return "?";
+}
+
+BlendConfig shared_blend_defaults() {
+  BlendConfig b;
+  b.lateral_correction_mps = 0.05;
+  return b;
+}
+
+namespace {
+
+// The blend sees the planner-level limits and the patient's options; one source of truth each.
+BlendConfig effective_blend(const SharedControllerConfig& c) {
+  BlendConfig b = c.blend;
+  b.limits = c.planner.limits;
+  b.compliance = c.planner.compliance;
+  b.stop_distance_m = c.planner.control.stop_distance_m;
+  b.allow_backward = c.patient.backward;
+  b.reversed = c.patient.reversed;
+  b.allow_lateral = c.patient.east_west == intent::EastWest::lateral;
+  // East/west turns the robot; it may still slide a little on its own along a wall it passes.
+  return b;
+}
+
+SafetyConfig effective_safety(const SharedControllerConfig& c) {
+  SafetyConfig s = c.safety;
+  s.limits = c.planner.limits;
+  s.stop_distance_m = c.planner.control.stop_distance_m;
+  s.nominal_dt_s = 1.0 / c.planner.control.rate_hz;
+  s.sonar_count = static_cast<int>(c.layout.sonars.size());
+  return s;
+}
+
+}  // namespace
+
+std::string check(const SharedControllerConfig& c) {
+  if (std::string e = check(c.planner); !e.empty()) return e;
+  if (std::string e = check(c.layout); !e.empty()) return e;
+  if (std::string e = check(c.footprint); !e.empty()) return e;
+  if (std::string e = check(c.clearance); !e.empty()) return e;
+  if (std::string e = intent::check(c.patient); !e.empty()) return e;
+  if (std::string e = check(effective_blend(c)); !e.empty()) return e;
+  if (std::string e = check(effective_safety(c)); !e.empty()) return e;
+  if (c.use_planner) {
+    if (std::string e = check(c.planning); !e.empty()) return e;
+  }
+  if (c.mode == ControlMode::follow) {
+    if (std::string e = check(c.follower); !e.empty()) return e;
+  }
+  return {};
+}
+
+struct SharedController::Impl {
+  SharedControllerConfig config;
+  bool configured = false;
+  std::shared_ptr<const OccupancyGrid> prior;
+  ComplianceLaw law;
+  SafetyMonitor safety;
+  Footprint footprint;
+  LocalClearanceMap clearance;
+  intent::IntentEstimator intent;
+  Follower follower;
+  CorridorPlanner planner;
+  Blender blender;
+  Corridor corridor;  // the step's copy of the newest corridor (fixed capacity)
+  StepDetails details;
+};
+
+SharedController::SharedController() : impl_(std::make_unique<Impl>()) {}
+SharedController::~SharedController() {
+  if (impl_) impl_->planner.stop();
+}
+
+void SharedController::configure(const SharedControllerConfig& config, std::shared_ptr<const OccupancyGrid> prior_map) {
+  if (std::string e = check(config); !e.empty()) throw InputError("", "", "", e);
+  Impl& m = *impl_;
+  m.planner.stop();
+  m.configured = false;
+  m.config = config;
+  m.prior = std::move(prior_map);
+  m.law = ComplianceLaw(config.planner.compliance);
+  if (std::string e = m.safety.configure(effective_safety(config)); !e.empty()) throw InputError("", "", "", e);
+  if (std::string e = m.blender.configure(effective_blend(config)); !e.empty()) throw InputError("", "", "", e);
+  m.footprint = Footprint(config.footprint);
+  m.clearance.configure(config.clearance, m.footprint, config.layout, m.prior.get());
+  if (config.mode == ControlMode::follow) {
+    m.follower.configure(config.layout, config.follower);
+  } else {
+    m.intent.configure(config.intent, config.patient);
+  }
+  m.corridor = Corridor{};
+  if (config.use_planner && m.prior) {
+    m.planner.configure(config.planning);
+    auto field = std::make_shared<DistanceField>();
+    field->build(*m.prior, true, 5.0);
+    m.planner.set_map(m.prior, field);
+    m.planner.start();
+  }
+  m.details = StepDetails{};
+  m.configured = true;
+}
+
+void SharedController::set_route(const std::vector<Vec2>& route) {
+  std::vector<Pose2> poses;
+  poses.reserve(route.size());
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    // Heading along the course: toward the next point (the last keeps the previous heading).
+    const Vec2 from = i == 0 ? route[0] : route[i - 1];
+    const Vec2 to = i == 0 && route.size() > 1 ? route[1] : route[i];
+    const Vec2 d = to - from;
+    poses.push_back(Pose2{route[i].x, route[i].y, squared_norm(d) > 0 ? std::atan2(d.y, d.x) : 0.0});
+  }
+  impl_->planner.set_route(std::move(poses));
+}
+
+Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  out = StepOutput{};
+  if (!m.configured) {
+    out.status = Status::not_configured;
+    return out.status;
+  }
+  StepDetails& det = m.details;
+
+  // 1. The inputs: clock, freshness and validity of every source, latches, thermal guard.
+  SafetyVerdict verdict;
+  const Status safety_status = m.safety.assess(in, verdict);
+  det.safety_status = safety_status;
+  const Pose2 map_T_base = in.map_T_base.value;
+  const bool pose_ok = in.map_T_base.received() && is_finite(map_T_base);
+
+  // 2. Clearance of the footprint against the prior map plus live returns.
+  double d = 1e9;
+  Vec2 n_base, g_base;
+  if (pose_ok) {
+    m.clearance.update(in.now, map_T_base, in.sensors);
+    const ClearanceResult c = m.clearance.clearance(map_T_base);
+    if (!c.beyond_range) {
+      d = c.distance;
+      n_base = rotate(c.direction, -map_T_base.yaw);
+      g_base = -n_base;  // moving away from the witness point increases d fastest
+    }
+  }
+  const double rc = m.law.value(d);
+
+  // 3. What the person wants: the push (assisted modes) or the follow target.
+  Twist2 u_h;
+  double pace = 0.0;
+  Status mode_status = Status::ok;
+  bool wants_motion = true;
+  if (m.config.mode == ControlMode::follow) {
+    // The therapist designates the person at the start through an external observation (a
+    // camera tracker or the console): the robot never picks someone on its own.
+    if (m.follower.target().state() == TargetState::none && in.person.fresh(in.now, m.config.follower.person_timeout_s)) {
+      m.follower.designate_observed(in.person);
+    }
+    mode_status = m.follower.step(in.now, map_T_base, in.sensors, in.person, u_h);
+    pace = u_h.speed();
+    wants_motion = mode_status == Status::ok;
+  } else {
+    det.intent = m.intent.update(in.now, in.joints.value, in.sensors.contacts.value);
+    const intent::IntentOutput& io = det.intent;
+    u_h = io.u_h;
+    pace = u_h.speed();
+    out.push_force_n = io.push_magnitude;
+    out.intent_confidence = io.confidence;
+    if (!is_ok(io.status)) {
+      mode_status = io.status;
+      wants_motion = false;
+    } else if (io.locked) {
+      mode_status = Status::locked;
+      wants_motion = false;
+    } else if (!io.pushing && m.config.mode == ControlMode::assisted) {
+      mode_status = Status::idle;  // the assisted loop: no command below the push threshold K
+      wants_motion = false;
+    }
+  }
+
+  // 4. The corridor: tell the worker where we are and what the person wants; take its newest.
+  Twist2 u_c;
+  bool corridor_valid = false;
+  if (m.config.use_planner && m.prior && pose_ok) {
+    m.planner.request(PlanRequest{map_T_base, map_T_base.rotate_vector(u_h.linear()), in.now});
+    corridor_valid = m.planner.latest(m.corridor);
+    if (corridor_valid) u_c = suggest(m.corridor, map_T_base, pace);
+    det.planner_status = m.planner.status();
+  }
+  if (!corridor_valid) {
+    // No corridor: the safe version of the push is the suggestion. The study reduces only the
+    // component of the motion that points at the obstacle, so the person's push with that
+    // component removed (sliding along the wall) is what the robot would do on its own.
+    const double toward = dot(u_h.linear(), n_base);
+    u_c = toward > 0.0 ? Twist2{u_h.vx - toward * n_base.x, u_h.vy - toward * n_base.y, u_h.omega} : u_h;
+  }
+
+  // 5. The command: non-assisted follows the push and nothing else; the other loops blend.
+  const double speed_factor = std::min(verdict.speed_factor, m.config.mode == ControlMode::follow ? 1.0 : det.intent.speed_factor);
+  det.speed_factor = speed_factor;
+  Twist2 proposed;
+  Status status = mode_status;
+  if (verdict.stop) {
+    status = safety_status;
+  } else if (!wants_motion) {
+    proposed = Twist2{};  // decelerates to a stop within the limits (safety.apply)
+  } else if (m.config.mode == ControlMode::non_assisted) {
+    proposed = u_h;
+    d = 1e9;  // the non-assisted loop ignores obstacles by definition
+  } else {
+    BlendInput bi;
+    bi.intent = u_h;
+    bi.corridor = u_c;
+    bi.corridor_valid = true;  // u_c is the corridor's carrot, or the push's safe component
+    bi.previous = m.safety.last_command();
+    bi.dt = m.safety.dt();
+    bi.clearance_m = d;
+    bi.obstacle_direction = n_base;
+    bi.clearance_gradient = g_base;
+    bi.speed_factor = speed_factor;
+    BlendOutput bo;
+    const Status bs = m.blender.blend(bi, bo);
+    det.blend_status = bs;
+    proposed = bo.command;
+    out.active_constraint = bo.active_constraint;
+    out.fallback = bo.fallback;
+    out.solver_evaluations = bo.evaluations;
+    if (!is_ok(bs) || bs == Status::limited) status = bs;
+  }
+  if (status == Status::ok && is_ok(safety_status) && safety_status != Status::ok) status = safety_status;
+
+  // 6. The safety layer has the last word: stop distance, decelerating stops, limits.
+  Twist2 command;
+  const Status applied = m.safety.apply(verdict, proposed, d, n_base, command);
+  if (!is_ok(applied) && is_ok(status)) status = applied;
+  if (m.config.mode != ControlMode::follow && status == Status::ok && det.planner_status == Status::finished) {
+    status = Status::finished;
+  }
+
+  out.command = command;
+  out.status = status;
+  out.compliance = rc;
+  out.clearance_m = d;
+  out.obstacle_direction = n_base;
+  out.intent = u_h;
+  out.corridor_suggestion = u_c;
+  out.corridor_valid = corridor_valid;
+  if (command.is_zero() && !proposed.is_zero() && out.active_constraint == ActiveConstraint::none) {
+    out.active_constraint = ActiveConstraint::stop;
+  }
+  out.step_duration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return status;
+}
+
+void SharedController::set_locked(bool locked) noexcept { impl_->intent.set_locked(locked); }
+
+bool SharedController::reset_bumper_latch() noexcept {
+  const bool ok = impl_->safety.reset_bumper_latch();
+  if (ok) impl_->intent.reset_bumper_latch();
+  return ok;
+}
+
+bool SharedController::designate_person(int track_id, double now) noexcept {
+  return impl_->follower.designate(track_id, now);
+}
+
+int SharedController::designate_nearest_person_behind(const Pose2& map_T_base, double now) noexcept {
+  return impl_->follower.designate_nearest_behind(map_T_base, now);
+}
+
+const SharedControllerConfig& SharedController::config() const noexcept { return impl_->config; }
+intent::IntentEstimator& SharedController::intent() noexcept { return impl_->intent; }
+const Corridor& SharedController::corridor() const noexcept { return impl_->corridor; }
+const StepDetails& SharedController::details() const noexcept { return impl_->details; }
+
+}  // namespace walkmate

@@ -1,0 +1,325 @@
+#include "walkmate/planning/corridor_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "planning/corridor_builder.hpp"
+#include "planning/goal_selection.hpp"
+#include "planning/triple_buffer.hpp"
+#include "walkmate/planning/path_planner.hpp"
+
+namespace walkmate {
+
+using planning_detail::TripleBuffer;
+using Clock = std::chrono::steady_clock;
+
+struct CorridorPlanner::Impl {
+  PlanningConfig config;
+  bool configured = false;
+  PathPlanner planner;
+  double circumscribed = 0.0;
+
+  // Setup side, guarded by mutex (never touched by the step).
+  mutable std::mutex mutex;
+  std::condition_variable wake;
+  bool stop_requested = false;
+  std::shared_ptr<const OccupancyGrid> grid;
+  std::shared_ptr<const DistanceField> field;
+  std::uint64_t map_version = 0;
+  Vec2 changed_lo{1.0, 1.0}, changed_hi{0.0, 0.0};  // accumulated since the worker last looked
+  bool changed_everywhere = false;
+  std::vector<Pose2> route;
+  std::uint64_t route_version = 0;
+  PlannerStats stats;
+
+  // The step's hand-offs.
+  TripleBuffer<PlanRequest> requests;
+  TripleBuffer<Corridor> corridors;
+
+  // Worker-only state.
+  std::thread worker;
+  std::uint64_t seen_map_version = 0, seen_route_version = 0;
+  std::shared_ptr<const DistanceField> worker_field;
+  std::vector<Pose2> worker_route;
+  std::size_t next_route_point = 0;
+  Corridor current;               // the corridor last published (size 0: none)
+  std::vector<Pose2> current_path;
+  Clock::time_point last_failure{};
+  std::uint64_t sequence = 0;
+
+  void run(CorridorPlanner& owner);
+  void iterate(CorridorPlanner& owner, const PlanRequest& req);
+  void publish(CorridorPlanner& owner, Status s, const PlannedPath* path, const Pose2& goal, bool final_goal);
+  bool plan_route(const PlanRequest& req, PlannedPath& out, Pose2& goal, bool& final_goal);
+  bool plan_intent(const PlanRequest& req, PlannedPath& out, Pose2& goal);
+};
+
+CorridorPlanner::CorridorPlanner() : impl_(std::make_unique<Impl>()) {}
+CorridorPlanner::~CorridorPlanner() { stop(); }
+
+void CorridorPlanner::configure(const PlanningConfig& config) {
+  if (running()) throw std::logic_error("CorridorPlanner::configure while running");
+  impl_->planner.configure(config);  // throws with check()'s message
+  impl_->config = config;
+  impl_->circumscribed = circumscribed_radius(config.footprint);
+  impl_->configured = true;
+  status_.store(static_cast<std::int16_t>(Status::perception_no_map));
+}
+
+void CorridorPlanner::set_map(std::shared_ptr<const OccupancyGrid> grid, std::shared_ptr<const DistanceField> field,
+                              Vec2 changed_lo, Vec2 changed_hi) {
+  if (!grid || !field || grid->empty() || field->empty()) throw std::invalid_argument("planning.set_map: empty map or field");
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const bool first = !impl_->field;
+  impl_->grid = std::move(grid);
+  impl_->field = std::move(field);
+  ++impl_->map_version;
+  if (first || changed_lo.x > changed_hi.x || changed_lo.y > changed_hi.y) {
+    impl_->changed_everywhere = true;
+  } else if (impl_->changed_lo.x > impl_->changed_hi.x) {
+    impl_->changed_lo = changed_lo, impl_->changed_hi = changed_hi;
+  } else {
+    impl_->changed_lo = {std::min(impl_->changed_lo.x, changed_lo.x), std::min(impl_->changed_lo.y, changed_lo.y)};
+    impl_->changed_hi = {std::max(impl_->changed_hi.x, changed_hi.x), std::max(impl_->changed_hi.y, changed_hi.y)};
+  }
+  impl_->wake.notify_one();
+}
+
+void CorridorPlanner::set_route(std::vector<Pose2> route) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->route = std::move(route);
+  ++impl_->route_version;
+  impl_->wake.notify_one();
+}
+
+void CorridorPlanner::start() {
+  if (!impl_->configured) throw std::logic_error("CorridorPlanner::start before configure()");
+  if (running_.exchange(true)) return;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stop_requested = false;
+  }
+  impl_->worker = std::thread([this] { impl_->run(*this); });
+}
+
+void CorridorPlanner::stop() {
+  if (!running_.load()) return;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stop_requested = true;
+  }
+  impl_->wake.notify_one();
+  if (impl_->worker.joinable()) impl_->worker.join();
+  running_.store(false);
+}
+
+void CorridorPlanner::request(const PlanRequest& r) noexcept { impl_->requests.write(r); }
+
+bool CorridorPlanner::latest(Corridor& out) const noexcept {
+  if (!impl_->corridors.read(out)) return false;
+  return out.size > 0;
+}
+
+PlannerStats CorridorPlanner::stats() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->stats;
+}
+
+void CorridorPlanner::Impl::run(CorridorPlanner& owner) {
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.worker_period));
+  while (true) {
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      // The step does not notify (that would be a syscall on its side): poll at the period.
+      wake.wait_for(lock, period, [&] { return stop_requested; });
+      if (stop_requested) return;
+    }
+    PlanRequest req;
+    if (!requests.read(req)) continue;
+    iterate(owner, req);
+  }
+}
+
+void CorridorPlanner::Impl::publish(CorridorPlanner& owner, Status s, const PlannedPath* path, const Pose2& goal,
+                                    bool final_goal) {
+  Corridor c;
+  if (s == Status::ok && path != nullptr) {
+    planning_detail::build_corridor(path->poses, *worker_field, circumscribed, config, c);
+    c.min_clearance = path->min_clearance;
+    c.planning_time = path->planning_time;
+    current_path = path->poses;
+  } else {
+    current_path.clear();
+  }
+  c.status = s;
+  c.sequence = ++sequence;
+  c.goal = goal;
+  c.goal_is_final = final_goal;
+  current = c;
+  corridors.write(c);
+  owner.status_.store(static_cast<std::int16_t>(s));
+}
+
+bool CorridorPlanner::Impl::plan_route(const PlanRequest& req, PlannedPath& out, Pose2& goal, bool& final_goal) {
+  // Through the next route points: one planning query per leg, joined end to end.
+  Pose2 from = req.map_T_base;
+  out = {};
+  out.status = Status::planning_no_path;
+  const std::size_t last = std::min(worker_route.size(), next_route_point + static_cast<std::size_t>(config.route_points_ahead));
+  for (std::size_t i = next_route_point; i < last; ++i) {
+    PlannedPath leg = planner.plan(from, worker_route[i]);
+    if (leg.status != Status::ok) {
+      if (i == next_route_point) {
+        out.status = leg.status;
+        out.planning_time += leg.planning_time;
+        return false;
+      }
+      break;  // keep the legs planned so far
+    }
+    if (out.poses.empty()) out.poses = leg.poses;
+    else out.poses.insert(out.poses.end(), leg.poses.begin() + 1, leg.poses.end());
+    out.status = Status::ok;
+    out.length += leg.length;
+    out.min_clearance = i == next_route_point ? leg.min_clearance : std::min(out.min_clearance, leg.min_clearance);
+    out.planning_time += leg.planning_time;
+    out.source = std::max(out.source, leg.source);  // the most expensive stage used
+    goal = worker_route[i];
+    final_goal = i + 1 == worker_route.size();
+    from = leg.poses.back();
+  }
+  return out.status == Status::ok;
+}
+
+bool CorridorPlanner::Impl::plan_intent(const PlanRequest& req, PlannedPath& out, Pose2& goal) {
+  const Vec2 dir = normalized(req.intent_velocity);
+  const double required = circumscribed + config.safety_margin;
+  const Vec2 base = req.map_T_base.position();
+  const double heading = std::atan2(dir.y, dir.x);
+  Vec2 g;
+  if (planning_detail::snap_lookahead(*worker_field, required, base, dir, config.lookahead_distance,
+                                      config.goal_snap_radius, g)) {
+    goal = {g.x, g.y, heading};
+    out = planner.plan(req.map_T_base, goal);
+    // A snapped goal behind a wall would lead the person on a detour they did not push for:
+    // accept only paths that stay close to the straight line's length.
+    if (out.status == Status::ok && out.length <= 1.5 * norm(g - base) + 1.0) return true;
+  }
+  // Fallback: as far along the push as the footprint fits in a straight line.
+  const double d = planning_detail::ray_free_distance(*worker_field, required, base, dir, config.lookahead_distance);
+  if (d < 2.0 * worker_field->resolution()) {
+    out = {};
+    out.status = Status::planning_goal_invalid;
+    return false;
+  }
+  const Vec2 p = base + dir * d;
+  goal = {p.x, p.y, heading};
+  out = planner.plan(req.map_T_base, goal);
+  return out.status == Status::ok;
+}
+
+void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& req) {
+  // 1. Pick up map and route changes.
+  bool map_changed = false, touches = false, route_changed = false;
+  std::shared_ptr<const OccupancyGrid> new_grid;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!field) {
+      owner.status_.store(static_cast<std::int16_t>(Status::perception_no_map));
+      return;
+    }
+    if (map_version != seen_map_version) {
+      seen_map_version = map_version;
+      map_changed = true;
+      new_grid = grid;
+      worker_field = field;
+      touches = changed_everywhere || current.size == 0 ||
+                planning_detail::box_touches_corridor(current, changed_lo, changed_hi, circumscribed);
+      changed_everywhere = false;
+      changed_lo = {1.0, 1.0}, changed_hi = {0.0, 0.0};
+    }
+    if (route_version != seen_route_version) {
+      seen_route_version = route_version;
+      worker_route = route;
+      next_route_point = 0;
+      route_changed = true;
+    }
+  }
+  // The planner's per-map set-up (grid masks, exact clearance) runs outside the lock, so a
+  // setup-side set_map() never waits for it.
+  if (map_changed) planner.set_map(new_grid, worker_field);
+  if (!is_finite(req.map_T_base)) return;
+  const Vec2 base = req.map_T_base.position();
+  const bool route_mode = !worker_route.empty();
+
+  // 2. Route progress.
+  if (route_mode) {
+    while (next_route_point < worker_route.size() &&
+           norm(worker_route[next_route_point].position() - base) <= config.route_reached_radius) {
+      ++next_route_point;
+      route_changed = true;
+    }
+    owner.route_index_.store(next_route_point);
+    if (next_route_point >= worker_route.size()) {
+      if (owner.status() != Status::finished) publish(owner, Status::finished, nullptr, worker_route.back(), true);
+      return;
+    }
+  }
+  const double push = norm(req.intent_velocity);
+  if (!route_mode && push < config.min_intent_speed && current.size == 0) return;  // nobody pushes
+
+  // 3. Does the current corridor still serve?
+  bool replan = current.size == 0 || route_changed;
+  bool invalid = false, intent_turned = false;
+  if (!replan && map_changed && touches) {
+    invalid = !planner.path_valid(current_path);
+    replan = true;
+  }
+  CorridorProjection pr;
+  if (!replan && project(current, base, pr)) {
+    if (std::fabs(pr.lateral) > config.max_deviation) replan = true;
+    if (current.length - pr.s < config.replan_before_end &&
+        !(current.goal_is_final && norm(current.goal.position() - base) <= config.route_reached_radius))
+      replan = true;
+    if (!route_mode && push >= config.min_intent_speed) {
+      const Pose2 carrot = pose_at(current, std::min(current.length, pr.s + config.carrot_distance));
+      const Vec2 along = normalized(carrot.position() - base);
+      const double angle = std::acos(std::clamp(dot(along, req.intent_velocity / push), -1.0, 1.0));
+      if (squared_norm(along) > 0.0 && angle > config.intent_turn_threshold) intent_turned = replan = true;
+    }
+  }
+  if (current.size == 0 && !route_changed && !map_changed) {
+    // After a failure, retry at most every 0.25 s unless something changed.
+    if (Clock::now() - last_failure < std::chrono::milliseconds(250)) return;
+  }
+  if (!replan) return;
+  if (!route_mode && push < config.min_intent_speed) {
+    // Nobody pushes: no direction to plan for. An invalidated corridor is withdrawn.
+    if (invalid)
+      publish(owner, Status::idle, nullptr, req.map_T_base, false);
+    return;
+  }
+
+  // 4. Plan.
+  PlannedPath path;
+  Pose2 goal = req.map_T_base;
+  bool final_goal = false;
+  const bool ok = route_mode ? plan_route(req, path, goal, final_goal) : plan_intent(req, path, goal);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++stats.plans;
+    if (!ok) ++stats.failures;
+    if (map_changed && touches) ++stats.map_replans;
+    if (invalid) ++stats.invalid_replans;
+    if (intent_turned) ++stats.intent_replans;
+    stats.last_planning_time = path.planning_time;
+  }
+  if (!ok) last_failure = Clock::now();
+  publish(owner, ok ? Status::ok : path.status, ok ? &path : nullptr, goal, final_goal);
+}
+
+}  // namespace walkmate

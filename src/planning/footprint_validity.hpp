@@ -1,0 +1,49 @@
+#pragma once
+// Whether the base's footprint at a pose keeps the safety margin to every obstacle, answered
+// from the distance field in three bands:
+//   field distance >= circumscribed radius + margin  -> clear (any yaw fits),
+//   field distance <  inscribed radius + margin      -> in collision (no yaw fits),
+//   otherwise                                        -> the footprint polygon is checked: exactly
+//     by the clearance module's FootprintClearance when given, else by boundary samples.
+// The field never over-estimates the distance, so "clear" is never wrong; it under-estimates by
+// at most a cell, so near-band poses may be rejected conservatively.
+#include <vector>
+
+#include "walkmate/clearance/distance_field.hpp"
+#include "walkmate/clearance/footprint_clearance.hpp"
+#include "walkmate/core/geometry.hpp"
+
+namespace walkmate::planning_detail {
+
+class FootprintValidity {
+ public:
+  FootprintValidity() = default;
+  /// footprint: convex CCW polygon in the base frame; field must outlive this object.
+  FootprintValidity(const DistanceField* field, const std::vector<Vec2>& footprint, double margin,
+                    const FootprintClearance* exact = nullptr);
+
+  bool valid(const Pose2& map_T_base) const noexcept;
+  /// Field distance at the base origin minus the circumscribed radius: a yaw-independent lower
+  /// bound of the footprint's clearance (negative near obstacles).
+  double clearance_lower_bound(Vec2 p) const noexcept;
+  /// Footprint clearance at a pose: exact (FootprintClearance) when given, else the smallest
+  /// field distance along the footprint boundary (a lower bound, exact up to the field's error).
+  double footprint_clearance(const Pose2& map_T_base) const noexcept;
+
+  double circumscribed() const noexcept { return circumscribed_; }
+  double inscribed() const noexcept { return inscribed_; }
+  double margin() const noexcept { return margin_; }
+  const DistanceField* field() const noexcept { return field_; }
+
+ private:
+  bool polygon_clear(const Pose2& map_T_base) const noexcept;
+
+  const DistanceField* field_ = nullptr;
+  const FootprintClearance* exact_ = nullptr;
+  double margin_ = 0.0, circumscribed_ = 0.0, inscribed_ = 0.0;
+  double sample_slack_ = 0.0;            // half the boundary sample spacing
+  std::vector<Vec2> boundary_samples_;   // base frame, spacing <= half a field cell
+  std::vector<Vec2> interior_samples_;   // base frame, lattice outside the inscribed disc
+};
+
+}  // namespace walkmate::planning_detail

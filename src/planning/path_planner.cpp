@@ -1,0 +1,424 @@
+#include "walkmate/planning/path_planner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "planning/footprint_validity.hpp"
+#include "planning/ompl_adapters.hpp"
+#include "walkmate/planning/grid_search.hpp"
+
+namespace walkmate {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using planning_detail::FootprintValidity;
+using Clock = std::chrono::steady_clock;
+
+struct PathPlanner::Impl {
+  PlanningConfig config;
+  std::shared_ptr<const OccupancyGrid> grid;
+  std::shared_ptr<const DistanceField> field;
+  FootprintValidity fv;
+  FootprintClearance exact;  // the exact check inside the band, per map
+  std::shared_ptr<ob::SE2StateSpace> space;
+  ob::SpaceInformationPtr si;
+  ob::OptimizationObjectivePtr objective;
+  ob::PlannerPtr planner;
+  std::unique_ptr<GridSearch> grid_search;  // full-resolution route (warm start, fallback), per map
+  std::unique_ptr<GridSearch> coarse;       // warm start route, per map
+
+  bool anchor(const GridSearch& gs, const Pose2& p, Vec2& cell_centre) const;
+  bool grid_route(const GridSearch& gs, const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses) const;
+  void shorten(std::vector<Pose2>& poses, const ob::GoalPtr& goal, Clock::time_point deadline) const;
+
+  void rebuild();
+  void yaw_along_path(std::vector<Pose2>& poses) const;
+  bool motion_valid(const Pose2& a, const Pose2& b) const;
+  std::unique_ptr<GridSearch> band_search;  // cells with the inscribed disc clear, per map
+  bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses) const;
+};
+
+namespace {
+
+double planar_length(const std::vector<Pose2>& poses) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) l += norm(poses[i].position() - poses[i - 1].position());
+  return l;
+}
+
+void set_state(ob::SE2StateSpace::StateType* s, const Pose2& p) {
+  // OMPL's SO2 range is [-pi, pi); wrap_angle gives (-pi, pi].
+  const double yaw = wrap_angle(p.yaw);
+  s->setXY(p.x, p.y);
+  s->setYaw(yaw >= kPi ? -kPi : yaw);
+}
+
+}  // namespace
+
+const char* to_string(PathSource s) noexcept {
+  switch (s) {
+    case PathSource::none: return "none";
+    case PathSource::straight: return "straight";
+    case PathSource::coarse_grid: return "coarse_grid";
+    case PathSource::grid: return "grid";
+    case PathSource::band_grid: return "band_grid";
+    case PathSource::sampling: return "sampling";
+  }
+  return "unknown";
+}
+
+PathPlanner::PathPlanner() : impl_(std::make_unique<Impl>()) {
+  // OMPL logs every solve at INFO; the worker runs at tens of Hz.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+}
+PathPlanner::~PathPlanner() = default;
+
+const PlanningConfig& PathPlanner::config() const noexcept { return impl_->config; }
+
+void PathPlanner::configure(const PlanningConfig& config) {
+  const std::string msg = check(config);
+  if (!msg.empty()) throw std::invalid_argument(msg);
+  impl_->config = config;
+  // OMPL's seed is process-wide and only takes effect before its first random number.
+  static std::atomic<bool> seeded{false};
+  if (config.seed != 0 && !seeded.exchange(true)) ompl::RNG::setSeed(config.seed);
+  impl_->rebuild();
+}
+
+void PathPlanner::set_map(std::shared_ptr<const OccupancyGrid> grid, std::shared_ptr<const DistanceField> field) {
+  if (!grid || !field || grid->empty() || field->empty()) throw std::invalid_argument("planning.set_map: empty map or field");
+  impl_->grid = std::move(grid);
+  impl_->field = std::move(field);
+  impl_->grid_search.reset();
+  impl_->rebuild();
+}
+
+void PathPlanner::Impl::rebuild() {
+  if (!field || !grid) return;
+  // Motions are checked at discrete points up to a tenth of a cell apart near obstacles
+  // (FieldMotionValidator), so a footprint point can lose up to that much clearance between two
+  // checks: validity asks for the margin plus that step, and every path keeps the margin itself.
+  const double margin = config.safety_margin + planning_detail::kMotionCheckStep * field->resolution();
+  if (config.exact_footprint) {
+    FootprintConfig fc;
+    fc.vertices = config.footprint;
+    exact.configure(*grid, Footprint(fc));
+  }
+  fv = FootprintValidity(field.get(), config.footprint, margin, config.exact_footprint ? &exact : nullptr);
+  // The grid masks keep the configured margin (every point of a traversable cell does, by the
+  // half-diagonal term), the same rule as the benchmark's reference grid.
+  space = std::make_shared<ob::SE2StateSpace>();
+  // Bounds: the grid's corners in the map frame (the grid may be rotated, e.g. mit_stata).
+  const double w = grid->width() * grid->resolution(), h = grid->height() * grid->resolution();
+  double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
+  for (const Vec2 c : {Vec2{0, 0}, Vec2{w, 0}, Vec2{0, h}, Vec2{w, h}}) {
+    const Vec2 p = grid->map_T_grid().transform(c);
+    lo_x = std::min(lo_x, p.x), lo_y = std::min(lo_y, p.y), hi_x = std::max(hi_x, p.x), hi_y = std::max(hi_y, p.y);
+  }
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, lo_x), bounds.setLow(1, lo_y), bounds.setHigh(0, hi_x), bounds.setHigh(1, hi_y);
+  space->setBounds(bounds);
+  si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<planning_detail::FieldValidityChecker>(si, &fv));
+  si->setMotionValidator(std::make_shared<planning_detail::FieldMotionValidator>(si, &fv));
+  si->setup();
+  auto length = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  if (config.clearance_weight > 0.0) {
+    auto multi = std::make_shared<ob::MultiOptimizationObjective>(si);
+    multi->addObjective(length, 1.0);
+    multi->addObjective(std::make_shared<planning_detail::ClearanceCostObjective>(
+                            si, &fv, config.clearance_weight, config.preferred_clearance),
+                        1.0);
+    objective = multi;
+  } else {
+    objective = length;
+  }
+  coarse.reset();
+  grid_search.reset();
+  band_search.reset();
+  if (config.grid_routes) {
+    grid_search = std::make_unique<GridSearch>(
+        *grid, *field, grid_required_distance(fv.circumscribed(), config.safety_margin, grid->resolution()));
+    band_search = std::make_unique<GridSearch>(
+        *grid, *field, grid_required_distance(fv.inscribed(), config.safety_margin, grid->resolution()));
+  }
+  if (config.warm_start) {
+    const int f = std::max(1, static_cast<int>(std::lround(config.warm_start_cell / grid->resolution())));
+    const OccupancyGrid geometry((grid->width() + f - 1) / f, (grid->height() + f - 1) / f, grid->resolution() * f,
+                                 grid->map_T_grid(), Cell::free);
+    coarse = std::make_unique<GridSearch>(
+        geometry, *field, grid_required_distance(fv.circumscribed(), config.safety_margin, geometry.resolution()));
+  }
+  if (config.planner == PlannerKind::informed_rrt_star) {
+    auto p = std::make_shared<og::InformedRRTstar>(si);
+    if (config.planner_range > 0.0) p->setRange(config.planner_range);
+    planner = p;
+  } else {
+    auto p = std::make_shared<og::RRTConnect>(si);
+    if (config.planner_range > 0.0) p->setRange(config.planner_range);
+    planner = p;
+  }
+}
+
+bool PathPlanner::Impl::motion_valid(const Pose2& a, const Pose2& b) const {
+  ob::ScopedState<ob::SE2StateSpace> sa(space), sb(space);
+  set_state(sa.get(), a), set_state(sb.get(), b);
+  return si->checkMotion(sa.get(), sb.get());
+}
+
+void PathPlanner::Impl::yaw_along_path(std::vector<Pose2>& poses) const {
+  // Sampled yaws at interior vertices are arbitrary; the person walks behind the base, so the
+  // base should face along the path wherever that heading fits (else keep the planner's yaw).
+  for (std::size_t i = 1; i + 1 < poses.size(); ++i) {
+    const Vec2 d = poses[i + 1].position() - poses[i - 1].position();
+    if (squared_norm(d) < 1e-12) continue;
+    Pose2 p = poses[i];
+    p.yaw = std::atan2(d.y, d.x);
+    if (fv.valid(p) && motion_valid(poses[i - 1], p) && motion_valid(p, poses[i + 1])) poses[i] = p;
+  }
+}
+
+bool PathPlanner::Impl::anchor(const GridSearch& gs, const Pose2& p, Vec2& cell_centre) const {
+  // The cell under p, else the nearest traversable cell within two rings reached by a valid
+  // straight motion (start and goal often lie closer to a wall than the grid's threshold).
+  const OccupancyGrid& g = gs.grid();
+  int c0 = 0, r0 = 0;
+  if (!g.world_to_cell(p.position(), c0, r0)) return false;
+  double best = 1e300;
+  for (int dr = -2; dr <= 2; ++dr)
+    for (int dc = -2; dc <= 2; ++dc) {
+      if (!gs.traversable(c0 + dc, r0 + dr)) continue;
+      const Vec2 q = g.cell_center(c0 + dc, r0 + dr);
+      const double d = norm(q - p.position());
+      if (d >= best || !motion_valid(p, {q.x, q.y, p.yaw})) continue;
+      best = d;
+      cell_centre = q;
+    }
+  return best < 1e300;
+}
+
+bool PathPlanner::Impl::grid_route(const GridSearch& gs, const Pose2& start, const Pose2& goal,
+                                   std::vector<Pose2>& poses) const {
+  Vec2 a, b;
+  if (!anchor(gs, start, a) || !anchor(gs, goal, b)) return false;
+  const GridPath g = gs.search(a, b);
+  if (!g.found) return false;
+  poses.assign(1, start);
+  for (const Vec2& q : g.smoothed) poses.push_back({q.x, q.y, 0.0});
+  poses.push_back(goal);
+  for (std::size_t i = 1; i + 1 < poses.size(); ++i) {
+    const Vec2 d = poses[i + 1].position() - poses[i - 1].position();
+    poses[i].yaw = std::atan2(d.y, d.x);
+  }
+  // Consecutive duplicates (an anchor equal to the start's cell centre) are harmless; every
+  // straight motion must be valid, including the turns at the ends.
+  for (std::size_t i = 1; i < poses.size(); ++i)
+    if (!motion_valid(poses[i - 1], poses[i])) return false;
+  return true;
+}
+
+void PathPlanner::Impl::shorten(std::vector<Pose2>& poses, const ob::GoalPtr& goal, Clock::time_point deadline) const {
+  og::PathGeometric path(si);
+  ob::ScopedState<ob::SE2StateSpace> st(space);
+  for (const Pose2& p : poses) {
+    set_state(st.get(), p);
+    path.append(st.get());
+  }
+  // One round of vertex reduction and shortcutting, each only if the deadline allows (a call
+  // is not interruptible and costs a few ms on long paths). The full simplify() would also
+  // B-spline smooth and always spend the whole budget; the grid routes are string-pulled
+  // already, so one round takes most of what there is to gain.
+  og::PathSimplifier simplifier(si, goal, objective);
+  if (Clock::now() < deadline) simplifier.reduceVertices(path);
+  if (Clock::now() < deadline) simplifier.shortcutPath(path);
+  poses.clear();
+  for (unsigned int i = 0; i < path.getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path.getState(i)));
+}
+
+bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses) const {
+  Vec2 a, b;
+  if (!band_search || !anchor(*band_search, start, a) || !anchor(*band_search, goal, b)) return false;
+  // Kept to the middle of passages: in the band only some yaws fit, most where it is widest.
+  const GridPath g = band_search->search(a, b, 4.0, fv.circumscribed() + fv.margin());
+  if (!g.found) return false;
+  // The raw cell path (not string-pulled: pulled segments graze the mask's edge, where only some
+  // yaws fit). Each pose faces along the route (smoothed over a few cells) when the step there
+  // is valid, else the yaw nearest the previous one whose step is valid (turning in a doorway is
+  // what collides); PathSimplifier then removes the superfluous vertices.
+  poses.assign(1, start);
+  const std::size_t n = g.points.size();
+  for (std::size_t i = 0; i <= n; ++i) {
+    const Pose2& prev = poses.back();
+    Pose2 p;
+    double along = goal.yaw;
+    if (i < n) {
+      const Vec2 d = g.points[std::min(n - 1, i + 3)] - g.points[i >= 3 ? i - 3 : 0];
+      along = std::atan2(d.y, d.x);
+      p = {g.points[i].x, g.points[i].y, along};
+    } else {
+      p = goal;  // the goal's yaw is fixed
+    }
+    bool fits = fv.valid(p) && motion_valid(prev, p);
+    for (int k = 0; k <= 18 && !fits && i < n; ++k)
+      for (const double sgn : {1.0, -1.0}) {
+        p.yaw = wrap_angle(prev.yaw + sgn * k * kPi / 18.0);
+        if ((fits = fv.valid(p) && motion_valid(prev, p))) break;
+      }
+    if (!fits) return false;
+    poses.push_back(p);
+  }
+  return true;
+}
+
+PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
+  Impl& m = *impl_;
+  const Clock::time_point t0 = Clock::now();
+  PlannedPath out;
+  const auto finish = [&](PlannedPath& r) -> PlannedPath {
+    if (r.status == Status::ok) {
+      r.length = planar_length(r.poses);
+      r.min_clearance = path_clearance(r.poses);
+    }
+    r.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
+    return r;
+  };
+  if (!m.si) throw std::logic_error("PathPlanner::plan before configure() and set_map()");
+  if (!is_finite(start) || !is_finite(goal)) {
+    out.status = Status::planning_goal_invalid;
+    return finish(out);
+  }
+  if (!m.fv.valid(start)) {
+    out.start_invalid = true;
+    return finish(out);
+  }
+  // Goal: its own yaw first, then any of 16 headings that fit (the person may arrive turned).
+  auto goals = std::make_shared<ob::GoalStates>(m.si);
+  ob::ScopedState<ob::SE2StateSpace> gs(m.space);
+  for (int k = 0; k <= 16; ++k) {
+    const double yaw = k == 0 ? goal.yaw : wrap_angle(goal.yaw + 2.0 * kPi * k / 16.0);
+    set_state(gs.get(), {goal.x, goal.y, yaw});
+    if (m.si->isValid(gs.get())) goals->addState(gs);
+  }
+  if (!goals->hasStates()) {
+    out.status = Status::planning_goal_invalid;
+    return finish(out);
+  }
+  // Trivial case: a straight motion to the goal is valid.
+  Pose2 goal_fit = goal;
+  {
+    const auto* g0 = goals->getState(0)->as<ob::SE2StateSpace::StateType>();
+    goal_fit.yaw = g0->getYaw();
+  }
+  if (m.motion_valid(start, goal_fit)) {
+    out.status = Status::ok;
+    out.source = PathSource::straight;
+    out.poses = {start, goal_fit};
+    return finish(out);
+  }
+
+  const Clock::time_point deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m.config.time_budget));
+  // Shortening starts only in the first half of the budget: its calls run to completion, and the
+  // yaw pass and clearance measurement still follow.
+  const Clock::time_point shorten_deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(0.5 * m.config.time_budget));
+  std::vector<Pose2> poses;
+  // Warm starts: the coarse route, else the fine grid's, else the band's (they fix the homotopy
+  // class, which RRTConnect leaves to chance).
+  const auto done = [&](PathSource source) -> PlannedPath {
+    m.shorten(poses, goals, shorten_deadline);
+    m.yaw_along_path(poses);
+    out.status = Status::ok;
+    out.source = source;
+    out.poses = std::move(poses);
+    out.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
+    return finish(out);
+  };
+  if (m.coarse && m.grid_route(*m.coarse, start, goal_fit, poses)) return done(PathSource::coarse_grid);
+  if (m.grid_search && m.grid_route(*m.grid_search, start, goal_fit, poses)) return done(PathSource::grid);
+  if (m.band_route(start, goal_fit, poses)) return done(PathSource::band_grid);
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);
+  ob::ScopedState<ob::SE2StateSpace> ss(m.space);
+  set_state(ss.get(), start);
+  pdef->addStartState(ss);
+  pdef->setGoal(goals);
+  pdef->setOptimizationObjective(m.objective);
+  m.planner->clear();
+  m.planner->setProblemDefinition(pdef);
+  if (!m.planner->isSetup()) m.planner->setup();
+
+  // RRTConnect returns at its first solution, leaving the rest of the budget to shortcutting;
+  // Informed RRT* spends 80 % of it improving, then shortcuts.
+  const Clock::time_point now = Clock::now();
+  const double left = std::chrono::duration<double>(deadline - now).count();
+  const double solve_share = m.config.planner == PlannerKind::informed_rrt_star ? 0.8 : 0.7;
+  const Clock::time_point solve_deadline =
+      now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, left) * solve_share));
+  const ob::PlannerTerminationCondition solve_ptc([&] { return Clock::now() >= solve_deadline; });
+  const ob::PlannerStatus st = m.planner->solve(solve_ptc);
+  out.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (st == ob::PlannerStatus::EXACT_SOLUTION) {
+    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    for (unsigned int i = 0; i < path->getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path->getState(i)));
+    m.shorten(poses, goals, deadline);
+    m.yaw_along_path(poses);
+    out.status = Status::ok;
+    out.source = PathSource::sampling;
+    out.poses = std::move(poses);
+  }
+  return finish(out);
+}
+
+bool PathPlanner::valid(const Pose2& pose) const noexcept { return impl_->si && impl_->fv.valid(pose); }
+
+bool PathPlanner::path_valid(const std::vector<Pose2>& poses) const {
+  if (!impl_->si || poses.empty()) return false;
+  if (!impl_->fv.valid(poses.front())) return false;
+  for (std::size_t i = 1; i < poses.size(); ++i)
+    if (!impl_->motion_valid(poses[i - 1], poses[i])) return false;
+  return true;
+}
+
+double PathPlanner::clearance(const Pose2& pose) const noexcept {
+  const FootprintValidity& fv = impl_->fv;
+  const double disc = fv.clearance_lower_bound(pose.position());
+  // Beyond the band the disc bound is tight enough; inside it the polygon is sharper.
+  if (disc >= fv.margin()) return disc;
+  return std::max(disc, fv.footprint_clearance(pose));
+}
+
+double PathPlanner::path_clearance(const std::vector<Pose2>& poses) const noexcept {
+  if (!impl_->si || poses.empty()) return 0.0;
+  const double h = 0.25 * impl_->field->resolution();
+  double c = clearance(poses.front());
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const Pose2 a = poses[i - 1], b = poses[i];
+    const double len = norm(b.position() - a.position());
+    const double turn = std::fabs(wrap_angle(b.yaw - a.yaw)) * impl_->fv.circumscribed();
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max(len, turn) / h)));
+    for (int k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      const Vec2 p = a.position() + (b.position() - a.position()) * t;
+      c = std::min(c, clearance({p.x, p.y, wrap_angle(a.yaw + wrap_angle(b.yaw - a.yaw) * t)}));
+    }
+  }
+  return c;
+}
+
+}  // namespace walkmate

@@ -1,0 +1,102 @@
+// The session summary as JSON. Every figure carries its unit in the key (distance_m,
+// walking_time_s, mean_force_n); positions are map-frame x_m/y_m; times are seconds from the
+// session's start. JSON has no NaN/inf: such a figure is written as null.
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "walkmate/session/session_report.hpp"
+
+namespace walkmate::session {
+
+namespace {
+using nlohmann::json;
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json status_table(const std::vector<StatusTime>& v) {
+  json j = json::object();
+  for (const StatusTime& s : v) j[s.name] = {{"code", s.code}, {"count", s.episodes}, {"time_s", num(s.seconds)}};
+  return j;
+}
+}  // namespace
+
+std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
+  json j;
+  j["format"] = "walkmate.session";
+  j["version"] = 1;
+  j["session_time_s"] = num(s.session_time_s);
+  j["walking_time_s"] = num(s.walking_time_s);
+  j["distance_m"] = num(s.distance_m);
+  j["mean_walking_speed_mps"] = num(s.mean_walking_speed_mps);
+  j["max_speed_mps"] = num(s.max_speed_mps);
+
+  json stops = json::array();
+  for (const StopEpisode& e : s.stop_episodes)
+    stops.push_back({{"start_s", num(e.start_s)}, {"duration_s", num(e.duration_s)}, {"x_m", num(e.position.x)},
+                     {"y_m", num(e.position.y)}});
+  j["stops"] = {{"count", s.stops},           {"total_s", num(s.stopped_time_s)}, {"mean_s", num(s.mean_stop_s)},
+                {"longest_s", num(s.longest_stop_s)}, {"episodes", stops}};
+
+  j["pushes"] = {{"count", s.pushes},
+                 {"time_s", num(s.pushing_time_s)},
+                 {"mean_duration_s", num(s.mean_push_s)},
+                 {"mean_force_n", num(s.mean_push_force_n)},
+                 {"force_std_n", num(s.push_force_std_n)},
+                 {"max_force_n", num(s.max_push_force_n)},
+                 {"force_p50_n", num(s.push_force_p50_n)},
+                 {"force_p90_n", num(s.push_force_p90_n)}};
+
+  json takeovers = json::array();
+  for (const TakeoverEpisode& e : s.takeover_episodes)
+    takeovers.push_back({{"start_s", num(e.start_s)},
+                         {"duration_s", num(e.duration_s)},
+                         {"x_m", num(e.position.x)},
+                         {"y_m", num(e.position.y)},
+                         {"min_compliance", num(e.min_compliance)},
+                         {"reason", to_string(e.reason)}});
+  j["takeovers"] = {{"count", s.takeovers},
+                    {"time_s", num(s.takeover_time_s)},
+                    {"mean_compliance", num(s.mean_compliance)},
+                    {"episodes", takeovers}};
+
+  j["statuses"] = status_table(s.statuses);
+  j["safety_stops"] = status_table(s.safety_stops);
+  j["fault_stops"] = status_table(s.fault_stops);
+  j["thermal"] = {{"thermal_stops", s.thermal_stops},
+                  {"thermal_stop_s", num(s.thermal_stop_s)},
+                  {"limited_count", s.thermal_limited},
+                  {"limited_s", num(s.thermal_limited_s)},
+                  {"warnings", s.thermal_warnings},
+                  {"warning_s", num(s.thermal_warning_s)},
+                  {"ask_less_load_s", num(s.ask_less_load_s)},
+                  {"max_knee_temperature_c", s.knee_temperature_known ? num(s.max_knee_temperature_c) : json(nullptr)},
+                  {"max_knee_temperature_t_s",
+                   s.knee_temperature_known ? num(s.max_knee_temperature_t_s) : json(nullptr)}};
+  j["min_clearance"] = s.clearance_known ? json{{"clearance_m", num(s.min_clearance_m)},
+                                                {"t_s", num(s.min_clearance_t_s)},
+                                                {"x_m", num(s.min_clearance_position.x)},
+                                                {"y_m", num(s.min_clearance_position.y)}}
+                                         : json(nullptr);
+  json points = json::array();
+  for (const PathPoint& p : s.path)
+    points.push_back({num(p.t), num(p.position.x), num(p.position.y), num(p.compliance)});
+  j["path"] = {{"spacing_m", num(s.path_spacing_m)},
+               {"columns", {"t_s", "x_m", "y_m", "compliance"}},
+               {"points", points}};
+  j["cycles"] = s.cycles;
+  j["pauses"] = s.pauses;
+  j["dropped_episodes"] = s.dropped_episodes;
+  j["config"] = {{"moving_speed_mps", c.moving_speed_mps},
+                 {"min_stop_s", c.min_stop_s},
+                 {"max_gap_s", c.max_gap_s},
+                 {"push_confidence", c.push_confidence},
+                 {"push_force_n", c.push_force_n},
+                 {"merge_gap_s", c.merge_gap_s},
+                 {"takeover_compliance", c.takeover_compliance},
+                 {"takeover_toward_mps", c.takeover_toward_mps},
+                 {"takeover_deviation_mps", c.takeover_deviation_mps},
+                 {"takeover_deviation_radps", c.takeover_deviation_radps}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace walkmate::session

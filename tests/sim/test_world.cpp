@@ -1,0 +1,113 @@
+// World truth geometry against hand-computed cases, and ray casts on a real map.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "walkmate/map/occupancy_grid.hpp"
+#include "walkmate/sim/polygon.hpp"
+#include "walkmate/sim/world.hpp"
+
+using namespace walkmate;
+using namespace walkmate::sim;
+
+namespace {
+// 10 m x 10 m of free floor at 0.1 m, one occupied cell [5.0, 5.1] x [5.0, 5.1].
+OccupancyGrid floor_with_one_cell() {
+  OccupancyGrid g(100, 100, 0.1, Pose2{0, 0, 0}, Cell::free);
+  g.set(50, 50, Cell::occupied);
+  return g;
+}
+Polygon footprint_at(const Pose2& p) {
+  Polygon out;
+  transform_polygon(pepper_shell_footprint(), p, out);
+  return out;
+}
+}  // namespace
+
+TEST(SimPolygon, PointAndPolygonDistancesByHand) {
+  const Polygon sq = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_DOUBLE_EQ(point_polygon_distance(sq, {2.0, 0.5}), 1.0);
+  EXPECT_DOUBLE_EQ(point_polygon_distance(sq, {0.5, 0.5}), 0.0);
+  EXPECT_NEAR(point_polygon_distance(sq, {2.0, 2.0}), std::sqrt(2.0), 1e-12);
+  const Polygon other = {{3, 0}, {4, 0}, {4, 1}, {3, 1}};
+  EXPECT_DOUBLE_EQ(polygon_distance(sq, other), 2.0);
+  const Polygon overlapping = {{0.5, 0.5}, {1.5, 0.5}, {1.5, 1.5}, {0.5, 1.5}};
+  EXPECT_DOUBLE_EQ(polygon_distance(sq, overlapping), 0.0);
+  EXPECT_NEAR(ray_polygon({-1.0, 0.5}, {1.0, 0.0}, sq, 5.0), 1.0, 1e-12);
+  EXPECT_LT(ray_polygon({-1.0, 2.0}, {1.0, 0.0}, sq, 5.0), 0.0);
+  EXPECT_NEAR(ray_circle({0.0, 0.0}, {1.0, 0.0}, {3.0, 0.0}, 0.5, 5.0), 2.5, 1e-12);
+}
+
+TEST(SimWorld, FootprintToMapCellByHand) {
+  const World w(floor_with_one_cell(), {});
+  // The shell's flat front face is x = 0.18 for |y| <= 0.09: at x = 4.0 it is 0.82 m from the cell.
+  const TruthDistance d = w.distance(footprint_at({4.0, 5.05, 0.0}), false);
+  EXPECT_NEAR(d.distance, 0.82, 1e-9);
+  EXPECT_EQ(d.kind, TruthKind::map);
+  EXPECT_NEAR(d.nearest_point.x, 5.0, 1e-9);
+  // Touching and overlapping count as 0.
+  EXPECT_DOUBLE_EQ(w.distance(footprint_at({4.85, 5.05, 0.0}), false).distance, 0.0);
+  // Turned around, the back corner (x = -0.25) leads: 1.0 - 0.25 from x = 6.1.
+  EXPECT_NEAR(w.distance(footprint_at({6.35 + 0.0, 5.05, 0.0}), false).distance, 6.35 - 0.25 - 5.1, 1e-9);
+}
+
+TEST(SimWorld, OutsideTheMapAndUnknownAreSolid) {
+  OccupancyGrid g(40, 40, 0.1, Pose2{0, 0, 0}, Cell::free);
+  g.set(20, 30, Cell::unknown);
+  const World w(g, {});
+  EXPECT_TRUE(w.solid_at({-0.5, 1.0}));
+  EXPECT_TRUE(w.solid_at({2.05, 3.05}));
+  EXPECT_FALSE(w.solid_at({1.0, 1.0}));
+  // Ray to the right edge of the grid at x = 4.0.
+  EXPECT_NEAR(w.raycast({1.0, 1.05}, 0.0, 10.0), 3.0, 1e-9);
+  // Ray up into the unknown cell [3.0, 3.1] in y.
+  EXPECT_NEAR(w.raycast({2.05, 1.0}, kPi / 2, 10.0), 2.0, 1e-9);
+  // The footprint near the left edge: the outside counts.
+  EXPECT_NEAR(w.distance(footprint_at({0.5, 2.0, 0.0}), false).distance, 0.25, 1e-9);
+}
+
+TEST(SimWorld, ObstaclesByHand) {
+  const OccupancyGrid g(100, 100, 0.1, Pose2{0, 0, 0}, Cell::free);
+  ObstacleSpec box;
+  box.type = ObstacleSpec::Type::box;
+  box.pose = {6.0, 5.0, 0.0};
+  box.size_x = 0.4, box.size_y = 0.4;
+  ObstacleSpec cyl;
+  cyl.type = ObstacleSpec::Type::cylinder;
+  cyl.pose = {4.0, 2.0, 0.0};
+  cyl.radius = 0.2;
+  ObstacleSpec mov;
+  mov.type = ObstacleSpec::Type::moving;
+  mov.radius = 0.25;
+  mov.waypoints = {{1.0, 8.0, 0.0}, {5.0, 8.0, 4.0}};
+  World w(g, {box, cyl, mov});
+  // Box face at x = 5.8, the shell's front at 5.18.
+  TruthDistance d = w.distance(footprint_at({5.0, 5.0, 0.0}), false);
+  EXPECT_NEAR(d.distance, 0.62, 1e-9);
+  EXPECT_EQ(d.kind, TruthKind::box);
+  // Cylinder below: the shell's left edge y = +0.237 faces down when yaw = pi... use yaw 0 and
+  // put the robot above the cylinder: the right edge is y = -0.237.
+  d = w.distance(footprint_at({4.0, 3.0, 0.0}), false);
+  EXPECT_NEAR(d.distance, 3.0 - 0.237 - 2.2, 1e-9);
+  EXPECT_EQ(d.kind, TruthKind::cylinder);
+  // The moving disc holds at its ends and moves linearly between.
+  w.set_time(2.0);
+  EXPECT_NEAR(w.moving_positions()[0].x, 3.0, 1e-12);
+  w.set_time(10.0);
+  EXPECT_NEAR(w.moving_positions()[0].x, 5.0, 1e-12);
+  EXPECT_NEAR(w.raycast({5.0, 6.0}, kPi / 2, 5.0), 1.75, 1e-9);
+  // The person's disc counts only when asked.
+  w.set_person(Vec2{8.0, 2.0}, 0.25);
+  EXPECT_NEAR(w.raycast({6.0, 2.0}, 0.0, 5.0, true), 1.75, 1e-9);
+  EXPECT_NEAR(w.raycast({6.0, 2.0}, 0.0, 5.0, false), 4.0, 1e-9);  // to the grid edge x = 10
+}
+
+TEST(SimWorld, CareHomeCorridorWidthFromRays) {
+  const World w(load_map_server(WALKMATE_MAPS_DIR "/aaf_care_home.yaml"), {});
+  // The ground-floor corridor at x = -25 is free from y = -71.0 to -69.15 (1.85 m).
+  const Vec2 p{-25.0, -70.2};
+  const double up = w.raycast(p, kPi / 2, 5.0), down = w.raycast(p, -kPi / 2, 5.0);
+  EXPECT_NEAR(up + down, 1.90, 0.1);
+  const TruthDistance d = w.distance(footprint_at({-25.0, -70.2, 0.0}), false);
+  EXPECT_NEAR(d.distance, std::min(up, down) - 0.237, 0.06);
+}
