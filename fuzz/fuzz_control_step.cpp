@@ -7,6 +7,7 @@
 // of an input to behave the same, and the planner's threading has its own TSan tests.
 #include <cmath>
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -108,12 +109,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (int s = 0; s < 2; ++s) si.sensors.sonars[static_cast<std::size_t>(s)] = stamped(now, SonarReading{});
   };
+  // The acceleration limits hold per elapsed time: the safety layer takes the time since the
+  // newest valid clock reading, at most max_dt_s, and the nominal cycle when the clock is invalid
+  // (SafetyMonitor::assess). Mirrored here, so a clock jump is not mistaken for a violation.
+  const double max_dt = controller.config().safety.max_dt_s;
+  double clock_seen = 0.0;
+  bool have_clock = false;
+  auto elapsed = [&](double reported) {
+    if (!std::isfinite(reported) || (have_clock && reported <= clock_seen)) return dt;
+    const double e = have_clock ? std::min(reported - clock_seen, max_dt) : dt;
+    clock_seen = reported;
+    have_clock = true;
+    return e;
+  };
   auto check_step = [&] {
     const Twist2 c = out.command;
+    const double step_dt = elapsed(si.now);
     if (!is_finite(c)) __builtin_trap();
     if (c.speed() > lim.max_speed + kTol || std::fabs(c.omega) > lim.max_omega + kTol) __builtin_trap();
-    if (norm(c.linear() - last.linear()) > lim.max_accel * dt + kTol) __builtin_trap();
-    if (std::fabs(c.omega - last.omega) > lim.max_alpha * dt + kTol) __builtin_trap();
+    if (norm(c.linear() - last.linear()) > lim.max_accel * step_dt + kTol) __builtin_trap();
+    if (std::fabs(c.omega - last.omega) > lim.max_alpha * step_dt + kTol) __builtin_trap();
     if (std::isnan(out.compliance) || out.compliance < 0.0 || out.compliance > 1.0) __builtin_trap();
     if (std::isnan(out.clearance_m) || !is_finite(out.intent) || std::isnan(out.push_force_n)) __builtin_trap();
     last = c;

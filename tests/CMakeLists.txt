@@ -28,10 +28,19 @@ walkmate_add_module_tests(planning)
 walkmate_add_module_tests(follow MODULES scenario)
 walkmate_add_module_tests(bench)
 walkmate_add_module_tests(controller MODULES body)
-walkmate_add_module_tests(session)
+walkmate_add_module_tests(session MODULES bench)
+# Reliability (issue 10): fault scenarios, stop behaviour, 30-minute sessions, atomic state files.
+walkmate_add_test(test_reliability MODULES bench controller
+  SOURCES reliability/probe_controller.cpp reliability/run_helpers.cpp reliability/test_faults.cpp
+    reliability/test_solver_limit.cpp reliability/test_stop_behaviour.cpp
+    reliability/test_atomic_state.cpp reliability/test_long_sessions.cpp
+  TIMEOUT 900 LABELS reliability)
 # Reproducers of what the fuzzers (fuzz/) found, replayed through the parsers they broke.
 file(GLOB regression_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.cpp")
-walkmate_add_test(test_regressions MODULES map SOURCES ${regression_sources} LABELS regressions)
+walkmate_add_test(test_regressions MODULES map scenario perception SOURCES ${regression_sources} LABELS regressions)
+walkmate_add_test(test_followsim MODULES bench controller
+  SOURCES followsim/test_crowd.cpp followsim/test_follow_closed_loop.cpp followsim/shadow_tracking.cpp
+  TIMEOUT 900 LABELS follow)
 # <- further module test suites go here
 
 # Packaging: install into a scratch prefix, then build a tiny consumer with find_package(walkmate).

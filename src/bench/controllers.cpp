@@ -61,6 +61,13 @@ SharedControllerConfig blend_config(const ControllerSetup& setup) {
   c.patient = b.profile;
   c.layout = b.layout;
   c.follower = b.follower;
+  // The simulation runs faster than real time: plan inline at 5 Hz of simulated time, so that
+  // every run is deterministic and sees the planner as a robot would (see SharedControllerConfig).
+  c.inline_planning = true;
+  // Seeded sampling, and a budget the grid route's shortcutting always finishes in, so that the
+  // machine's load does not change the corridor.
+  c.planning.seed = static_cast<unsigned long>(setup.scenario.seed) + 1;
+  c.planning.time_budget = 0.1;
   return c;
 }
 

@@ -63,6 +63,7 @@ void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Foot
   const auto cells = static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_);
   hit_time_.assign(cells, kNever);
   hit_key_.assign(cells, kNoCell);
+  hit_laser_.assign(cells, 0);
   mask_.assign(cells, 0);
   last_laser_stamp_.assign(static_cast<std::size_t>(kMaxLasers), kNever);
   last_sonar_stamp_.assign(static_cast<std::size_t>(kMaxSonars), kNever);
@@ -78,7 +79,7 @@ std::size_t LocalClearanceMap::slot_of(std::int64_t gx, std::int64_t gy) const n
   return static_cast<std::size_t>(sy * n + sx);
 }
 
-void LocalClearanceMap::mark_hit(Vec2 p, double stamp) noexcept {
+void LocalClearanceMap::mark_hit(Vec2 p, double stamp, bool laser) noexcept {
   const std::int64_t gx = floor_cell((p.x - anchor_.x) / res_), gy = floor_cell((p.y - anchor_.y) / res_);
   // Only cells inside the current window: outside ones would take over a window cell's slot.
   if (gx < gx0_ || gy < gy0_ || gx >= gx0_ + n_ || gy >= gy0_ + n_) return;
@@ -87,7 +88,10 @@ void LocalClearanceMap::mark_hit(Vec2 p, double stamp) noexcept {
   if (hit_key_[s] != k) {
     hit_key_[s] = k;  // the slot held a cell that has left the window (or nothing)
     hit_time_[s] = stamp;
+    hit_laser_[s] = laser ? 1 : 0;
   } else {
+    // A hit cleared by a beam (-inf) starts afresh; otherwise the sources accumulate.
+    hit_laser_[s] = static_cast<std::uint8_t>((hit_time_[s] == kNever ? 0 : hit_laser_[s]) | (laser ? 1 : 0));
     hit_time_[s] = std::max(hit_time_[s], stamp);
   }
 }
@@ -168,7 +172,7 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
       const double a = map_T_sensor.yaw + spec.beam_angle(b);
       const Vec2 end = o + Vec2{std::cos(a), std::sin(a)} * (hit ? r : spec.range_max_m);
       if (config_.clear_along_beams) clear_ray(o, end);
-      if (hit) mark_hit(end, in.stamp);
+      if (hit) mark_hit(end, in.stamp, true);
     }
   }
   if (config_.use_sonars) {
@@ -189,7 +193,7 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
       const int samples = std::clamp(static_cast<int>(std::ceil(r * spec.cone_rad / (0.5 * res_))) + 1, 2, kMaxSonarArcSamples);
       for (int k = 0; k < samples; ++k) {
         const double a = map_T_sensor.yaw - 0.5 * spec.cone_rad + spec.cone_rad * k / (samples - 1);
-        mark_hit(map_T_sensor.position() + Vec2{std::cos(a), std::sin(a)} * r, in.stamp);
+        mark_hit(map_T_sensor.position() + Vec2{std::cos(a), std::sin(a)} * r, in.stamp, false);
       }
     }
   }
@@ -202,7 +206,7 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
       if (!frame.contacts.value.bumpers[i]) continue;
       // Something touches the shell there: a hit one cell outside the bumper, along its facing.
       const Pose2 map_T_bumper = map_T_base * layout_.bumpers[i].base_T_sensor;
-      mark_hit(map_T_bumper.position() + map_T_bumper.rotate_vector({0.5 * res_, 0.0}), frame.contacts.stamp);
+      mark_hit(map_T_bumper.position() + map_T_bumper.rotate_vector({0.5 * res_, 0.0}), frame.contacts.stamp, false);
     }
   }
 
@@ -240,6 +244,62 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   live_count_ = live;
   field_.rebuild_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
   return status;
+}
+
+bool LocalClearanceMap::prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept {
+  if (!has_prior_) return false;
+  if (!prior_aligned_) return prior_obstacle(anchor_ + Vec2{(static_cast<double>(gx) + 0.5) * res_, (static_cast<double>(gy) + 0.5) * res_});
+  if (gx < 0 || gy < 0 || gx >= prior_.width() || gy >= prior_.height()) return config_.unknown_is_obstacle;
+  const Cell c = prior_.at(static_cast<int>(gx), static_cast<int>(gy));
+  return c == Cell::occupied || (c == Cell::unknown && config_.unknown_is_obstacle);
+}
+
+void LocalClearanceMap::live_obstacles(LiveObstacles& out, double prior_gap_m) const noexcept {
+  out.count = 0;
+  out.cell_size = res_;
+  out.stamp = now_;
+  out.truncated = false;
+  if (!configured_) return;
+  const int gap = std::isfinite(prior_gap_m) && prior_gap_m > 0.0 ? std::min(n_, static_cast<int>(std::ceil(prior_gap_m / res_ - 1e-9))) : 0;
+  const std::int64_t n = n_;
+  const int centre = n_ / 2;  // the robot's cell (see update())
+  const auto live_at = [&](int i, int j) {
+    const std::int64_t gx = gx0_ + i, gy = gy0_ + j;
+    const std::size_t s = static_cast<std::size_t>((((gy % n) + n) % n) * n + (((gx % n) + n) % n));
+    if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || now_ - hit_time_[s] > config_.hit_lifetime_s) return false;
+    if (prior_obstacle_cell(gx, gy)) return false;  // most live hits: the mapped walls themselves
+    for (int dj = -gap; dj <= gap; ++dj)
+      for (int di = -gap; di <= gap; ++di)
+        if (prior_obstacle_cell(gx + di, gy + dj)) return false;
+    return true;
+  };
+  // Two passes only when the window holds more than the capacity: count per Chebyshev ring
+  // around the robot, keep the rings that fit. Row-major order either way, so the same set of
+  // cells gives the same sequence (the planner's hand-off compares snapshots element-wise).
+  int max_ring = n_;
+  if (live_count_ > LiveObstacles::kCapacity) {
+    constexpr int kMaxRings = 1001;  // check() caps the window at 1000 cells a side
+    int per_ring[kMaxRings] = {};
+    for (int j = 0; j < n_; ++j)
+      for (int i = 0; i < n_; ++i)
+        if (live_at(i, j)) ++per_ring[std::min(kMaxRings - 1, std::max(std::abs(i - centre), std::abs(j - centre)))];
+    int total = 0;
+    max_ring = -1;
+    for (int r = 0; r < kMaxRings && total + per_ring[r] <= LiveObstacles::kCapacity; ++r) {
+      total += per_ring[r];
+      max_ring = r;
+    }
+  }
+  for (int j = 0; j < n_; ++j)
+    for (int i = 0; i < n_; ++i) {
+      if (std::max(std::abs(i - centre), std::abs(j - centre)) > max_ring || !live_at(i, j)) continue;
+      if (out.count == LiveObstacles::kCapacity) {
+        out.truncated = true;
+        return;
+      }
+      out.points[static_cast<std::size_t>(out.count++)] = origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_};
+    }
+  out.truncated = out.truncated || max_ring < n_;
 }
 
 bool LocalClearanceMap::is_obstacle(int col, int row) const noexcept {

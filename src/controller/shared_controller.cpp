@@ -36,6 +36,14 @@ BlendConfig effective_blend(const SharedControllerConfig& c) {
   b.limits = c.planner.limits;
   b.compliance = c.planner.compliance;
   b.stop_distance_m = c.planner.control.stop_distance_m;
+  if (c.mode == ControlMode::follow) {
+    // No contact: the patient's push mapping does not apply; the follow law moves the base
+    // sideways and backwards as the person's pace and place require.
+    b.allow_backward = true;
+    b.reversed = false;
+    b.allow_lateral = true;
+    return b;
+  }
   b.allow_backward = c.patient.backward;
   b.reversed = c.patient.reversed;
   b.allow_lateral = c.patient.east_west == intent::EastWest::lateral;
@@ -58,6 +66,9 @@ std::string check(const SharedControllerConfig& c) {
   if (std::string e = check(c.planner); !e.empty()) return e;
   if (std::string e = check(c.layout); !e.empty()) return e;
   if (std::string e = check(c.footprint); !e.empty()) return e;
+  if (!(c.inline_planning_period_s > 0.0 && c.inline_planning_period_s <= 10.0)) {
+    return "controller.inline_planning_period_s = " + std::to_string(c.inline_planning_period_s) + ": must be in (0, 10] s";
+  }
   if (std::string e = check(c.clearance); !e.empty()) return e;
   if (std::string e = intent::check(c.patient); !e.empty()) return e;
   if (std::string e = check(effective_blend(c)); !e.empty()) return e;
@@ -84,6 +95,9 @@ struct SharedController::Impl {
   CorridorPlanner planner;
   Blender blender;
   Corridor corridor;  // the step's copy of the newest corridor (fixed capacity)
+  double last_inline_plan = -1e300;  // inline_planning: step time of the last plan
+  double inline_planning_s = 0.0;    // inline_planning: this step's planning time (not the step's)
+  LiveObstacles live; // the window's live obstacles for the planner (fixed capacity, no stack copy)
   StepDetails details;
 };
 
@@ -115,7 +129,11 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
     auto field = std::make_shared<DistanceField>();
     field->build(*m.prior, true, 5.0);
     m.planner.set_map(m.prior, field);
-    m.planner.start();
+    if (config.inline_planning) {
+      m.planner.start_inline();
+    } else {
+      m.planner.start();
+    }
   }
   m.details = StepDetails{};
   m.configured = true;
@@ -156,6 +174,11 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   Vec2 n_base, g_base;
   if (pose_ok) {
     m.clearance.update(in.now, map_T_base, in.sensors);
+    // The planner plans on the prior map: what the lasers see beyond it goes along (decimated there).
+    if (m.config.use_planner && m.prior) {
+      m.clearance.live_obstacles(m.live, m.config.planning.live_prior_gap);
+      m.planner.set_live_obstacles(m.live);
+    }
     const ClearanceResult c = m.clearance.clearance(map_T_base);
     if (!c.beyond_range) {
       d = c.distance;
@@ -173,8 +196,11 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   if (m.config.mode == ControlMode::follow) {
     // The therapist designates the person at the start through an external observation (a
     // camera tracker or the console): the robot never picks someone on its own.
-    if (m.follower.target().state() == TargetState::none && in.person.fresh(in.now, m.config.follower.person_timeout_s)) {
-      m.follower.designate_observed(in.person);
+    if (m.follower.target().state() == TargetState::none && in.person.fresh(in.now, m.config.follower.person_timeout_s) &&
+        !m.follower.looking_behind()) {
+      // Nobody tracked where the therapist points: the person stands in Pepper's rear blind
+      // wedge (131-229 deg). Turn so that a side laser sees behind, then take the person there.
+      if (m.follower.designate_observed(in.person) == 0) m.follower.look_behind(map_T_base);
     }
     mode_status = m.follower.step(in.now, map_T_base, in.sensors, in.person, u_h);
     pace = u_h.speed();
@@ -201,8 +227,17 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   // 4. The corridor: tell the worker where we are and what the person wants; take its newest.
   Twist2 u_c;
   bool corridor_valid = false;
-  if (m.config.use_planner && m.prior && pose_ok) {
+  // Follow mode leans on the follow law's own place beside the person: the corridor's carrot
+  // (which R_c(d) ~ 0 beside walls would make dominant) does not know where the person walks.
+  if (m.config.use_planner && m.prior && pose_ok && m.config.mode != ControlMode::follow) {
     m.planner.request(PlanRequest{map_T_base, map_T_base.rotate_vector(u_h.linear()), in.now});
+    if (m.config.inline_planning && in.now - m.last_inline_plan >= m.config.inline_planning_period_s) {
+      // Simulation only (see the config): the worker's job on this thread, not timed as the step's.
+      const auto p0 = std::chrono::steady_clock::now();
+      m.planner.plan_now();
+      m.inline_planning_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+      m.last_inline_plan = in.now;
+    }
     corridor_valid = m.planner.latest(m.corridor);
     if (corridor_valid) u_c = suggest(m.corridor, map_T_base, pace);
     det.planner_status = m.planner.status();
@@ -268,7 +303,8 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   if (command.is_zero() && !proposed.is_zero() && out.active_constraint == ActiveConstraint::none) {
     out.active_constraint = ActiveConstraint::stop;
   }
-  out.step_duration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.step_duration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - m.inline_planning_s;
+  m.inline_planning_s = 0.0;
   return status;
 }
 

@@ -1,17 +1,12 @@
 #include "walkmate/intent/personal_state.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/yaml_fields.hpp"
 #include "walkmate/core/error.hpp"
 
@@ -46,25 +41,6 @@ bool valid_person(const std::string& p) {
   return true;
 }
 
-[[noreturn]] void io_fail(const std::string& file, const char* what) {
-  throw InputError(file, "", "", std::string(what) + ": " + std::strerror(errno));
-}
-
-void write_all(int fd, const std::string& data, const std::string& file) {
-  std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int e = errno;
-      ::close(fd);
-      errno = e;
-      io_fail(file, "cannot write");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-}
-
 }  // namespace
 
 void save_personal_state(const std::string& path, const PersonalState& s) {
@@ -84,31 +60,7 @@ void save_personal_state(const std::string& path, const PersonalState& s) {
   const std::string data = text + "checksum: " + hex(fnv1a(text)) + "\n";
 
   // Atomic replace: a reader sees the old file or the new one, never a torn one.
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) io_fail(tmp, "cannot create");
-  write_all(fd, data, tmp);
-  if (::fsync(fd) != 0) {
-    const int e = errno;
-    ::close(fd);
-    errno = e;
-    io_fail(tmp, "fsync failed");
-  }
-  if (::close(fd) != 0) io_fail(tmp, "close failed");
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    errno = e;
-    io_fail(path, "cannot rename the temporary file over");
-  }
-  // Make the rename itself durable.
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  core::write_file_atomically(path, data);
 }
 
 PersonalStateLoad load_personal_state(const std::string& path) {

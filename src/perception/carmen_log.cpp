@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "walkmate/core/error.hpp"
@@ -68,6 +69,11 @@ CarmenLog read_carmen_log(const std::string& path) {
       const std::string field = "r_" + std::to_string(i + 1);
       const double r = number(path, line_no, field, f[2 + i]);
       if (r < 0.0) throw InputError(path, field, f[2 + i], "a range cannot be negative", line_no);
+      // Ranges are stored as float; converting a larger double is undefined behaviour (a fuzzing
+      // finding, tests/regressions). CARMEN's no-return is about 82 m, so this loses nothing.
+      if (r > static_cast<double>(std::numeric_limits<float>::max())) {
+        throw InputError(path, field, f[2 + i], "a range must fit a float (at most 3.4e38 m)", line_no);
+      }
       s.ranges[i] = static_cast<float>(r);
     }
     const std::size_t p = 2 + n;

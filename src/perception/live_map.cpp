@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "perception/key_dedup.hpp"
+#include "perception/octomap_file_check.hpp"
 #include "walkmate/core/error.hpp"
 
 namespace walkmate {
@@ -291,6 +292,12 @@ void LiveMap::load_octomap_file(const std::string& path) {
   }
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+  if (ext == ".bt" || ext == ".ot") {
+    // OctoMap itself would overflow the stack on a truncated or crafted node stream.
+    if (const std::string why = perception::check_octomap_file(path, ext == ".bt"); !why.empty()) {
+      throw InputError(path, "", "", "not a readable OctoMap " + ext + " file: " + why);
+    }
+  }
   std::unique_ptr<octomap::OcTree> tree;
   if (ext == ".bt") {
     tree = std::make_unique<octomap::OcTree>(0.1);
@@ -536,6 +543,13 @@ void splat_tree(const octomap::OcTree& tree, const OccupancyGrid& grid, double b
   }
   const double res = grid.resolution();
   const bool rotated = grid.map_T_grid().yaw != 0.0;
+  // The grid's extent in the map frame (its corner cells' centres, one cell of margin).
+  Vec2 grid_lo{1e300, 1e300}, grid_hi{-1e300, -1e300};
+  for (const auto& [c, r] : {std::pair{0, 0}, {grid.width() - 1, 0}, {0, grid.height() - 1}, {grid.width() - 1, grid.height() - 1}}) {
+    const Vec2 q = grid.cell_center(c, r);
+    grid_lo = Vec2{std::min(grid_lo.x, q.x - res), std::min(grid_lo.y, q.y - res)};
+    grid_hi = Vec2{std::max(grid_hi.x, q.x + res), std::max(grid_hi.y, q.y + res)};
+  }
   for (auto it = tree.begin_leafs_bbx(kmin, kmax), end = tree.end_leafs_bbx(); it != end; ++it) {
     const Cell c = classify(it->getLogOdds());
     if (c == Cell::unknown) continue;
@@ -543,10 +557,21 @@ void splat_tree(const octomap::OcTree& tree, const OccupancyGrid& grid, double b
     if (z + 0.5 * s <= band_lo || z - 0.5 * s >= band_hi) continue;
     const std::uint8_t bit = c == Cell::occupied ? occ_bit : free_bit;
     const double step = std::min(s, res) * (rotated ? 0.5 : 1.0);
-    const int n = std::max(1, static_cast<int>(std::lround(s / step)));
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        const Vec2 p{it.getX() - 0.5 * s + (i + 0.5) * s / n, it.getY() - 0.5 * s + (j + 0.5) * s / n};
+    const int n = std::max(1, static_cast<int>(std::lround(std::min(s / step, 1e9))));
+    // Only the samples over the grid: a leaf of a coarse prior can be kilometres wide, and all
+    // n * n samples hung project() (a fuzzing finding, tests/regressions).
+    const double pitch = s / n, left = it.getX() - 0.5 * s, bottom = it.getY() - 0.5 * s;
+    auto first = [&](double lo, double from) {
+      return static_cast<int>(std::clamp(std::floor((lo - from) / pitch - 0.5), 0.0, n - 1.0));
+    };
+    auto last = [&](double hi, double from) {
+      return static_cast<int>(std::clamp(std::ceil((hi - from) / pitch - 0.5), 0.0, n - 1.0));
+    };
+    const int i0 = first(grid_lo.x, left), i1 = last(grid_hi.x, left);
+    const int j0 = first(grid_lo.y, bottom), j1 = last(grid_hi.y, bottom);
+    for (int i = i0; i <= i1; ++i) {
+      for (int j = j0; j <= j1; ++j) {
+        const Vec2 p{left + (i + 0.5) * pitch, bottom + (j + 0.5) * pitch};
         int col = 0, row = 0;
         if (grid.world_to_cell(p, col, row)) flags[grid.index(col, row)] |= bit;
       }

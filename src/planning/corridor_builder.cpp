@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "walkmate/planning/path_planner.hpp"
+
 namespace walkmate::planning_detail {
 
-void build_corridor(const std::vector<Pose2>& path, const DistanceField& field, double circumscribed,
+template <class Field>
+void build_corridor(const std::vector<Pose2>& path, const Field& field, double circumscribed,
                     const PlanningConfig& config, Corridor& out) {
   out.size = 0;
   out.length = 0.0;
@@ -47,6 +50,11 @@ void build_corridor(const std::vector<Pose2>& path, const DistanceField& field, 
   out.max_yaw_rate = config.max_yaw_rate;
   out.slow_down_distance = config.slow_down_distance;
 }
+
+template void build_corridor<DistanceField>(const std::vector<Pose2>&, const DistanceField&, double,
+                                            const PlanningConfig&, Corridor&);
+template void build_corridor<PathPlanner>(const std::vector<Pose2>&, const PathPlanner&, double,
+                                          const PlanningConfig&, Corridor&);
 
 bool box_touches_corridor(const Corridor& c, Vec2 lo, Vec2 hi, double circumscribed) noexcept {
   if (lo.x > hi.x || lo.y > hi.y) return true;  // "changed everywhere"

@@ -10,7 +10,9 @@
 
 namespace walkmate::planning_detail {
 
-void build_corridor(const std::vector<Pose2>& path, const DistanceField& field, double circumscribed,
+/// Field: the map's DistanceField or the PathPlanner (map plus live obstacles).
+template <class Field>
+void build_corridor(const std::vector<Pose2>& path, const Field& field, double circumscribed,
                     const PlanningConfig& config, Corridor& out);
 
 /// Whether the map-frame box [lo, hi] reaches into the corridor's tube (points' free radius

@@ -40,11 +40,22 @@ struct CorridorPlanner::Impl {
   // The step's hand-offs.
   TripleBuffer<PlanRequest> requests;
   TripleBuffer<Corridor> corridors;
+  struct LiveHandoff {
+    LiveObstacles obstacles;
+    std::uint64_t sequence = 0;  // tells the worker a new snapshot from the one it holds
+  };
+  TripleBuffer<LiveHandoff> live;
+
+  // Step-side only: the snapshot last handed to the worker (compared with, never shared).
+  LiveHandoff live_sent;
 
   // Worker-only state.
   std::thread worker;
   std::uint64_t seen_map_version = 0, seen_route_version = 0;
   std::shared_ptr<const DistanceField> worker_field;
+  LiveHandoff worker_live;        // newest snapshot read (scratch of the hand-off)
+  std::uint64_t seen_live_sequence = 0;
+  Vec2 live_lo{1.0, 1.0}, live_hi{0.0, 0.0};  // live cells' box of the snapshot in use
   std::vector<Pose2> worker_route;
   std::size_t next_route_point = 0;
   Corridor current;               // the corridor last published (size 0: none)
@@ -57,7 +68,33 @@ struct CorridorPlanner::Impl {
   void publish(CorridorPlanner& owner, Status s, const PlannedPath* path, const Pose2& goal, bool final_goal);
   bool plan_route(const PlanRequest& req, PlannedPath& out, Pose2& goal, bool& final_goal);
   bool plan_intent(const PlanRequest& req, PlannedPath& out, Pose2& goal);
+  bool take_live(Vec2& box_lo, Vec2& box_hi);
 };
+
+namespace {
+
+bool same_points(const LiveObstacles& a, const LiveObstacles& b) noexcept {
+  if (a.count != b.count || a.cell_size != b.cell_size) return false;
+  for (int i = 0; i < a.count; ++i) {
+    const Vec2 p = a.points[static_cast<std::size_t>(i)], q = b.points[static_cast<std::size_t>(i)];
+    if (p.x != q.x || p.y != q.y) return false;
+  }
+  return true;
+}
+
+// Bounding box of the snapshot's cell squares; lo > hi when it holds none.
+void live_box(const LiveObstacles& o, Vec2& lo, Vec2& hi) noexcept {
+  lo = {1e300, 1e300}, hi = {-1e300, -1e300};
+  for (int i = 0; i < std::clamp(o.count, 0, LiveObstacles::kCapacity); ++i) {
+    const Vec2 p = o.points[static_cast<std::size_t>(i)];
+    if (!is_finite(p)) continue;
+    lo = {std::min(lo.x, p.x - 0.5 * o.cell_size), std::min(lo.y, p.y - 0.5 * o.cell_size)};
+    hi = {std::max(hi.x, p.x + 0.5 * o.cell_size), std::max(hi.y, p.y + 0.5 * o.cell_size)};
+  }
+  if (lo.x > hi.x) lo = {1.0, 1.0}, hi = {0.0, 0.0};
+}
+
+}  // namespace
 
 CorridorPlanner::CorridorPlanner() : impl_(std::make_unique<Impl>()) {}
 CorridorPlanner::~CorridorPlanner() { stop(); }
@@ -100,11 +137,37 @@ void CorridorPlanner::set_route(std::vector<Pose2> route) {
 void CorridorPlanner::start() {
   if (!impl_->configured) throw std::logic_error("CorridorPlanner::start before configure()");
   if (running_.exchange(true)) return;
+  prepare_first_map();
+  impl_->worker = std::thread([this] { impl_->run(*this); });
+}
+
+void CorridorPlanner::start_inline() {
+  if (!impl_->configured) throw std::logic_error("CorridorPlanner::start_inline before configure()");
+  if (running()) throw std::logic_error("CorridorPlanner::start_inline while the worker runs");
+  prepare_first_map();
+}
+
+void CorridorPlanner::plan_now() {
+  PlanRequest req;
+  if (impl_->requests.read(req)) impl_->iterate(*this, req);
+}
+
+void CorridorPlanner::prepare_first_map() {
+  std::shared_ptr<const OccupancyGrid> first_grid;
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
     impl_->stop_requested = false;
+    // The map given before start() is prepared here, on the setup side (its masks take up to a few
+    // hundred ms on a big map): the first request then gets a corridor without that delay.
+    if (impl_->field && impl_->map_version != impl_->seen_map_version) {
+      impl_->seen_map_version = impl_->map_version;
+      impl_->worker_field = impl_->field;
+      first_grid = impl_->grid;
+      impl_->changed_everywhere = false;
+      impl_->changed_lo = {1.0, 1.0}, impl_->changed_hi = {0.0, 0.0};
+    }
   }
-  impl_->worker = std::thread([this] { impl_->run(*this); });
+  if (first_grid) impl_->planner.set_map(first_grid, impl_->worker_field);
 }
 
 void CorridorPlanner::stop() {
@@ -119,6 +182,19 @@ void CorridorPlanner::stop() {
 }
 
 void CorridorPlanner::request(const PlanRequest& r) noexcept { impl_->requests.write(r); }
+
+void CorridorPlanner::set_live_obstacles(const LiveObstacles& obstacles) noexcept {
+  Impl& m = *impl_;
+  Impl::LiveHandoff& sent = m.live_sent;
+  if (same_points(obstacles, sent.obstacles)) return;  // an empty start equals "nothing sent"
+  const bool first_sighting = sent.obstacles.count == 0 && obstacles.count > 0;
+  // A clock that went backwards (a restarted session) counts as elapsed.
+  const double since = obstacles.stamp - sent.obstacles.stamp;
+  if (sent.sequence > 0 && !first_sighting && since >= 0.0 && since < m.config.live_period) return;
+  sent.obstacles = obstacles;
+  ++sent.sequence;
+  m.live.write(sent);
+}
 
 bool CorridorPlanner::latest(Corridor& out) const noexcept {
   if (!impl_->corridors.read(out)) return false;
@@ -149,7 +225,7 @@ void CorridorPlanner::Impl::publish(CorridorPlanner& owner, Status s, const Plan
                                     bool final_goal) {
   Corridor c;
   if (s == Status::ok && path != nullptr) {
-    planning_detail::build_corridor(path->poses, *worker_field, circumscribed, config, c);
+    planning_detail::build_corridor(path->poses, planner, circumscribed, config, c);
     c.min_clearance = path->min_clearance;
     c.planning_time = path->planning_time;
     current_path = path->poses;
@@ -163,6 +239,28 @@ void CorridorPlanner::Impl::publish(CorridorPlanner& owner, Status s, const Plan
   current = c;
   corridors.write(c);
   owner.status_.store(static_cast<std::int16_t>(s));
+}
+
+bool CorridorPlanner::Impl::take_live(Vec2& box_lo, Vec2& box_hi) {
+  // The newest snapshot, when it is not the one in use: the changed region is both boxes.
+  if (!live.read(worker_live) || worker_live.sequence == seen_live_sequence) return false;
+  seen_live_sequence = worker_live.sequence;
+  Vec2 lo, hi;
+  live_box(worker_live.obstacles, lo, hi);
+  const bool had = live_lo.x <= live_hi.x, has = lo.x <= hi.x;
+  if (!had && !has) {
+    box_lo = {1.0, 1.0}, box_hi = {0.0, 0.0};
+  } else if (!had || !has) {
+    box_lo = had ? live_lo : lo, box_hi = had ? live_hi : hi;
+  } else {
+    box_lo = {std::min(lo.x, live_lo.x), std::min(lo.y, live_lo.y)};
+    box_hi = {std::max(hi.x, live_hi.x), std::max(hi.y, live_hi.y)};
+  }
+  live_lo = lo, live_hi = hi;
+  planner.set_live_obstacles(worker_live.obstacles);
+  std::lock_guard<std::mutex> lock(mutex);
+  ++stats.live_updates;
+  return true;
 }
 
 bool CorridorPlanner::Impl::plan_route(const PlanRequest& req, PlannedPath& out, Pose2& goal, bool& final_goal) {
@@ -201,7 +299,7 @@ bool CorridorPlanner::Impl::plan_intent(const PlanRequest& req, PlannedPath& out
   const Vec2 base = req.map_T_base.position();
   const double heading = std::atan2(dir.y, dir.x);
   Vec2 g;
-  if (planning_detail::snap_lookahead(*worker_field, required, base, dir, config.lookahead_distance,
+  if (planning_detail::snap_lookahead(planner, required, base, dir, config.lookahead_distance,
                                       config.goal_snap_radius, g)) {
     goal = {g.x, g.y, heading};
     out = planner.plan(req.map_T_base, goal);
@@ -210,8 +308,8 @@ bool CorridorPlanner::Impl::plan_intent(const PlanRequest& req, PlannedPath& out
     if (out.status == Status::ok && out.length <= 1.5 * norm(g - base) + 1.0) return true;
   }
   // Fallback: as far along the push as the footprint fits in a straight line.
-  const double d = planning_detail::ray_free_distance(*worker_field, required, base, dir, config.lookahead_distance);
-  if (d < 2.0 * worker_field->resolution()) {
+  const double d = planning_detail::ray_free_distance(planner, required, base, dir, config.lookahead_distance);
+  if (d < 2.0 * planner.resolution()) {
     out = {};
     out.status = Status::planning_goal_invalid;
     return false;
@@ -252,6 +350,13 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
   // The planner's per-map set-up (grid masks, exact clearance) runs outside the lock, so a
   // setup-side set_map() never waits for it.
   if (map_changed) planner.set_map(new_grid, worker_field);
+  // Live obstacles: a new snapshot replaces the overlay (the map's masks stay); a change that
+  // reaches into the corridor's tube counts like a map change there.
+  Vec2 live_changed_lo, live_changed_hi;
+  const bool live_changed = take_live(live_changed_lo, live_changed_hi);
+  const bool live_touches =
+      live_changed && live_changed_lo.x <= live_changed_hi.x &&
+      (current.size == 0 || planning_detail::box_touches_corridor(current, live_changed_lo, live_changed_hi, circumscribed));
   if (!is_finite(req.map_T_base)) return;
   const Vec2 base = req.map_T_base.position();
   const bool route_mode = !worker_route.empty();
@@ -292,7 +397,17 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
       if (squared_norm(along) > 0.0 && angle > config.intent_turn_threshold) intent_turned = replan = true;
     }
   }
-  if (current.size == 0 && !route_changed && !map_changed) {
+  // Live obstacles changed across the tube: an invalidated corridor is replaced; a valid one only
+  // by a clearly shorter path (an obstacle went away), so flickering hits do not flip the route.
+  bool live_only = false;
+  double left = current.length;
+  if (!replan && live_touches) {
+    invalid = !planner.path_valid(current_path);
+    replan = true;
+    live_only = !invalid;
+    if (project(current, base, pr)) left = current.length - pr.s;
+  }
+  if (current.size == 0 && !route_changed && !map_changed && !live_touches) {
     // After a failure, retry at most every 0.25 s unless something changed.
     if (Clock::now() - last_failure < std::chrono::milliseconds(250)) return;
   }
@@ -309,15 +424,21 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
   Pose2 goal = req.map_T_base;
   bool final_goal = false;
   const bool ok = route_mode ? plan_route(req, path, goal, final_goal) : plan_intent(req, path, goal);
+  // Hysteresis only while live obstacles are still near the corridor: when they left its tube
+  // (the chair was taken away) the corridor they shaped goes, however little shorter the new one.
+  const bool still_near = live_lo.x <= live_hi.x && planning_detail::box_touches_corridor(current, live_lo, live_hi, circumscribed);
+  const bool keep = live_only && still_near && (!ok || path.length > left - config.live_replan_gain);
   {
     std::lock_guard<std::mutex> lock(mutex);
     ++stats.plans;
     if (!ok) ++stats.failures;
     if (map_changed && touches) ++stats.map_replans;
+    if (live_touches && !(map_changed && touches) && !keep) ++stats.live_replans;
     if (invalid) ++stats.invalid_replans;
     if (intent_turned) ++stats.intent_replans;
     stats.last_planning_time = path.planning_time;
   }
+  if (keep) return;  // the current corridor is still valid and about as short
   if (!ok) last_failure = Clock::now();
   publish(owner, ok ? Status::ok : path.status, ok ? &path : nullptr, goal, final_goal);
 }

@@ -41,31 +41,37 @@ FootprintValidity::FootprintValidity(const DistanceField* field, const std::vect
 }
 
 double FootprintValidity::clearance_lower_bound(Vec2 p) const noexcept {
-  return field_->distance(p) - circumscribed_;
+  return distance(p) - circumscribed_;
 }
 
 bool FootprintValidity::valid(const Pose2& map_T_base) const noexcept {
-  const double d = field_->distance(map_T_base.position());
+  const double d = distance(map_T_base.position());
   if (d >= circumscribed_ + margin_) return true;
   if (d < inscribed_ + margin_) return false;
   return polygon_clear(map_T_base);
 }
 
 bool FootprintValidity::polygon_clear(const Pose2& map_T_base) const noexcept {
-  if (exact_ != nullptr) return exact_->clearance(map_T_base).distance >= margin_;
+  if (exact_ != nullptr) {
+    if (exact_->clearance(map_T_base).distance < margin_) return false;
+    return live_ == nullptr || live_->footprint_clearance(map_T_base) >= margin_;
+  }
   const double need = margin_ + sample_slack_;
   for (const Vec2& s : boundary_samples_)
-    if (field_->distance(map_T_base.transform(s)) < need) return false;
+    if (distance(map_T_base.transform(s)) < need) return false;
   // Interior lattice points must not be inside an obstacle cell: the field is 0 there.
   for (const Vec2& s : interior_samples_)
-    if (field_->distance(map_T_base.transform(s)) <= 0.0) return false;
+    if (distance(map_T_base.transform(s)) <= 0.0) return false;
   return true;
 }
 
 double FootprintValidity::footprint_clearance(const Pose2& map_T_base) const noexcept {
-  if (exact_ != nullptr) return exact_->clearance(map_T_base).distance;
+  if (exact_ != nullptr) {
+    const double prior = exact_->clearance(map_T_base).distance;
+    return live_ != nullptr ? std::min(prior, live_->footprint_clearance(map_T_base)) : prior;
+  }
   double d = std::numeric_limits<double>::infinity();
-  for (const Vec2& s : boundary_samples_) d = std::min(d, field_->distance(map_T_base.transform(s)));
+  for (const Vec2& s : boundary_samples_) d = std::min(d, distance(map_T_base.transform(s)));
   return d - sample_slack_;
 }
 

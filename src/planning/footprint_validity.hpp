@@ -7,11 +7,15 @@
 //     by the clearance module's FootprintClearance when given, else by boundary samples.
 // The field never over-estimates the distance, so "clear" is never wrong; it under-estimates by
 // at most a cell, so near-band poses may be rejected conservatively.
+// With a LiveOverlay set, "field distance" is min(prior field, live overlay) and the exact band
+// check asks both the prior's FootprintClearance and the overlay's.
+#include <algorithm>
 #include <vector>
 
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/clearance/footprint_clearance.hpp"
 #include "walkmate/core/geometry.hpp"
+#include "planning/live_overlay.hpp"
 
 namespace walkmate::planning_detail {
 
@@ -21,6 +25,14 @@ class FootprintValidity {
   /// footprint: convex CCW polygon in the base frame; field must outlive this object.
   FootprintValidity(const DistanceField* field, const std::vector<Vec2>& footprint, double margin,
                     const FootprintClearance* exact = nullptr);
+
+  /// The live obstacles on top of the field (nullptr: none); must outlive this object.
+  void set_live(const LiveOverlay* live) noexcept { live_ = live != nullptr && !live->empty() ? live : nullptr; }
+  /// Distance from p to the nearest obstacle, prior or live (a lower bound, m).
+  double distance(Vec2 p) const noexcept {
+    const double d = field_->distance(p);
+    return live_ != nullptr ? std::min(d, live_->distance(p)) : d;
+  }
 
   bool valid(const Pose2& map_T_base) const noexcept;
   /// Field distance at the base origin minus the circumscribed radius: a yaw-independent lower
@@ -40,6 +52,7 @@ class FootprintValidity {
 
   const DistanceField* field_ = nullptr;
   const FootprintClearance* exact_ = nullptr;
+  const LiveOverlay* live_ = nullptr;
   double margin_ = 0.0, circumscribed_ = 0.0, inscribed_ = 0.0;
   double sample_slack_ = 0.0;            // half the boundary sample spacing
   std::vector<Vec2> boundary_samples_;   // base frame, spacing <= half a field cell

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "walkmate/planning/path_planner.hpp"
+
 namespace walkmate::planning_detail {
 
-bool snap_lookahead(const DistanceField& field, double required, Vec2 from, Vec2 direction, double distance,
+template <class Field>
+bool snap_lookahead(const Field& field, double required, Vec2 from, Vec2 direction, double distance,
                     double snap_radius, Vec2& goal) noexcept {
   const Vec2 g = from + direction * distance;
   if (field.distance(g) >= required) {
@@ -31,7 +34,8 @@ bool snap_lookahead(const DistanceField& field, double required, Vec2 from, Vec2
   return false;
 }
 
-double ray_free_distance(const DistanceField& field, double required, Vec2 from, Vec2 direction,
+template <class Field>
+double ray_free_distance(const Field& field, double required, Vec2 from, Vec2 direction,
                          double distance) noexcept {
   const double step = 0.25 * field.resolution();
   double t = 0.0;
@@ -43,5 +47,10 @@ double ray_free_distance(const DistanceField& field, double required, Vec2 from,
   }
   return t;
 }
+
+template bool snap_lookahead<DistanceField>(const DistanceField&, double, Vec2, Vec2, double, double, Vec2&) noexcept;
+template bool snap_lookahead<PathPlanner>(const PathPlanner&, double, Vec2, Vec2, double, double, Vec2&) noexcept;
+template double ray_free_distance<DistanceField>(const DistanceField&, double, Vec2, Vec2, double) noexcept;
+template double ray_free_distance<PathPlanner>(const PathPlanner&, double, Vec2, Vec2, double) noexcept;
 
 }  // namespace walkmate::planning_detail

@@ -24,7 +24,7 @@ double grid_required_distance(double circumscribed, double margin, double cell_s
 }
 
 GridSearch::GridSearch(const OccupancyGrid& grid, const DistanceField& field, double required_distance)
-    : grid_(grid), width_(grid.width()), height_(grid.height()) {
+    : grid_(grid), width_(grid.width()), height_(grid.height()), required_(required_distance) {
   const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   mask_.assign(n, 0);
   distance_.assign(n, 0.0f);
@@ -63,6 +63,38 @@ GridSearch::GridSearch(const OccupancyGrid& grid, const DistanceField& field, do
     }
     ++next;
   }
+}
+
+void GridSearch::set_live(const DistanceField* live, Vec2 lo, Vec2 hi) {
+  for (auto it = patched_.rbegin(); it != patched_.rend(); ++it) {
+    traversable_count_ += static_cast<std::size_t>(it->mask) - static_cast<std::size_t>(mask_[it->index]);
+    mask_[it->index] = it->mask, distance_[it->index] = it->distance;
+  }
+  patched_.clear();
+  if (live == nullptr || live->empty() || lo.x > hi.x || lo.y > hi.y || width_ == 0) return;
+  // The cells under the box: its corners in grid coordinates bound them (the grid may be rotated).
+  double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
+  for (const Vec2 c : {Vec2{lo.x, lo.y}, Vec2{hi.x, lo.y}, Vec2{lo.x, hi.y}, Vec2{hi.x, hi.y}}) {
+    const Vec2 g = grid_.map_T_grid().inverse_transform(c) / grid_.resolution();
+    u0 = std::min(u0, g.x), v0 = std::min(v0, g.y), u1 = std::max(u1, g.x), v1 = std::max(v1, g.y);
+  }
+  const auto clampi = [](double v, int hi_index) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(hi_index))); };
+  const int c0 = clampi(std::floor(u0), width_ - 1), c1 = clampi(std::floor(u1), width_ - 1);
+  const int r0 = clampi(std::floor(v0), height_ - 1), r1 = clampi(std::floor(v1), height_ - 1);
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c) {
+      const Vec2 p = grid_.cell_center(c, r);
+      if (p.x < lo.x || p.y < lo.y || p.x > hi.x || p.y > hi.y) continue;
+      const std::size_t i = index(c, r);
+      const double d = live->distance(p);
+      if (!(d < static_cast<double>(distance_[i]))) continue;  // the prior is closer: unchanged
+      patched_.push_back({i, mask_[i], distance_[i]});
+      distance_[i] = static_cast<float>(d);
+      if (mask_[i] != 0 && d < required_) {
+        mask_[i] = 0;
+        --traversable_count_;
+      }
+    }
 }
 
 bool GridSearch::traversable(Vec2 p) const noexcept {

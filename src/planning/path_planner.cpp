@@ -19,6 +19,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "planning/footprint_validity.hpp"
+#include "planning/live_overlay.hpp"
 #include "planning/ompl_adapters.hpp"
 #include "walkmate/planning/grid_search.hpp"
 
@@ -41,6 +42,11 @@ struct PathPlanner::Impl {
   ob::PlannerPtr planner;
   std::unique_ptr<GridSearch> grid_search;  // full-resolution route (warm start, fallback), per map
   std::unique_ptr<GridSearch> coarse;       // warm start route, per map
+  LiveObstacles live_snapshot;              // the newest live obstacles (kept across maps)
+  planning_detail::LiveOverlay live;        // built from live_snapshot, per snapshot and map
+  FootprintValidity prior_fv;               // fv without the live obstacles
+  void apply_live();
+  bool live_escape(const Pose2& start, const Pose2& goal, Pose2& escape) const;
 
   bool anchor(const GridSearch& gs, const Pose2& p, Vec2& cell_centre) const;
   bool grid_route(const GridSearch& gs, const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses) const;
@@ -120,6 +126,7 @@ void PathPlanner::Impl::rebuild() {
     exact.configure(*grid, Footprint(fc));
   }
   fv = FootprintValidity(field.get(), config.footprint, margin, config.exact_footprint ? &exact : nullptr);
+  prior_fv = fv;
   // The grid masks keep the configured margin (every point of a traversable cell does, by the
   // half-diagonal term), the same rule as the benchmark's reference grid.
   space = std::make_shared<ob::SE2StateSpace>();
@@ -164,6 +171,7 @@ void PathPlanner::Impl::rebuild() {
     coarse = std::make_unique<GridSearch>(
         geometry, *field, grid_required_distance(fv.circumscribed(), config.safety_margin, geometry.resolution()));
   }
+  apply_live();
   if (config.planner == PlannerKind::informed_rrt_star) {
     auto p = std::make_shared<og::InformedRRTstar>(si);
     if (config.planner_range > 0.0) p->setRange(config.planner_range);
@@ -173,6 +181,64 @@ void PathPlanner::Impl::rebuild() {
     if (config.planner_range > 0.0) p->setRange(config.planner_range);
     planner = p;
   }
+}
+
+void PathPlanner::Impl::apply_live() {
+  if (!field || !grid) return;
+  // The overlay must be exact as far as anything reads it: validity and the grids' masks (up to
+  // their required distances) and the clearance cost (up to preferred_clearance beyond the margin).
+  double reach = fv.circumscribed() + fv.margin() + config.preferred_clearance;
+  for (const GridSearch* gs : {grid_search.get(), band_search.get(), coarse.get()})
+    if (gs != nullptr) reach = std::max(reach, gs->required_distance());
+  reach += 2.0 * std::max(field->resolution(), live_snapshot.cell_size);
+  FootprintConfig fc;
+  fc.vertices = config.footprint;
+  live.build(live_snapshot, reach, Footprint(fc));
+  fv.set_live(&live);
+  for (GridSearch* gs : {grid_search.get(), band_search.get(), coarse.get()}) {
+    if (gs == nullptr) continue;
+    if (live.empty()) {
+      gs->set_live(nullptr, {1.0, 1.0}, {0.0, 0.0});
+      continue;
+    }
+    const double r = gs->required_distance();
+    gs->set_live(&live.field(), live.lo() - Vec2{r, r}, live.hi() + Vec2{r, r});
+  }
+}
+
+bool PathPlanner::Impl::live_escape(const Pose2& start, const Pose2& goal, Pose2& escape) const {
+  // The blend stops the base in front of a live obstacle (a chair, a person) closer than the
+  // planner's margin, and a start inside the margin has no path: the base would stay stuck. When
+  // only live obstacles violate it (and nothing touches), the path may start with a short straight
+  // move out of the margin along which the live clearance never shrinks; the rest keeps it.
+  if (live.empty() || !prior_fv.valid(start)) return false;
+  const double c0 = live.footprint_clearance(start);
+  if (!(c0 > 0.0)) return false;
+  const double res = field->resolution();
+  const Vec2 to_goal = normalized(goal.position() - start.position());
+  constexpr int kDirections = 16;
+  for (int ring = 1; ring <= 8; ++ring) {
+    const double r = ring * res;
+    double best = -2.0;
+    for (int k = 0; k < kDirections; ++k) {
+      const double a = 2.0 * kPi * k / kDirections;
+      const Vec2 dir{std::cos(a), std::sin(a)};
+      const Pose2 q{start.x + r * dir.x, start.y + r * dir.y, start.yaw};
+      const double toward = dot(dir, to_goal);
+      if (toward <= best || !fv.valid(q)) continue;
+      bool ok = true;
+      const int n = std::max(1, static_cast<int>(std::ceil(r / (0.25 * res))));
+      for (int i = 1; i < n && ok; ++i) {
+        const Pose2 p{start.x + r * dir.x * i / n, start.y + r * dir.y * i / n, start.yaw};
+        ok = prior_fv.valid(p) && live.footprint_clearance(p) >= c0;
+      }
+      if (!ok) continue;
+      best = toward;
+      escape = q;
+    }
+    if (best > -2.0) return true;
+  }
+  return false;
 }
 
 bool PathPlanner::Impl::motion_valid(const Pose2& a, const Pose2& b) const {
@@ -285,6 +351,18 @@ bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::v
   return true;
 }
 
+void PathPlanner::set_live_obstacles(const LiveObstacles& obstacles) {
+  impl_->live_snapshot = obstacles;
+  impl_->apply_live();
+}
+
+double PathPlanner::distance(Vec2 p) const noexcept {
+  if (!impl_->si) return 0.0;
+  return impl_->fv.distance(p);
+}
+
+double PathPlanner::resolution() const noexcept { return impl_->field ? impl_->field->resolution() : 0.0; }
+
 PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
   Impl& m = *impl_;
   const Clock::time_point t0 = Clock::now();
@@ -303,8 +381,14 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     return finish(out);
   }
   if (!m.fv.valid(start)) {
-    out.start_invalid = true;
-    return finish(out);
+    Pose2 escape;
+    if (!m.live_escape(start, goal, escape)) {
+      out.start_invalid = true;
+      return finish(out);
+    }
+    PlannedPath rest = plan(escape, goal);  // escape is valid: no further recursion
+    if (rest.status == Status::ok) rest.poses.insert(rest.poses.begin(), start);
+    return finish(rest);
   }
   // Goal: its own yaw first, then any of 16 headings that fit (the person may arrive turned).
   auto goals = std::make_shared<ob::GoalStates>(m.si);
@@ -350,7 +434,19 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     return finish(out);
   };
   if (m.coarse && m.grid_route(*m.coarse, start, goal_fit, poses)) return done(PathSource::coarse_grid);
-  if (m.grid_search && m.grid_route(*m.grid_search, start, goal_fit, poses)) return done(PathSource::grid);
+  if (m.grid_search && m.grid_route(*m.grid_search, start, goal_fit, poses)) {
+    // The disc-clear cells miss passages the footprint only fits through turned along them (a
+    // chair left in a corridor leaves less than the disc's width beside it): a route much longer
+    // than the straight distance may be a detour round the building, so the band's is tried too.
+    const double direct = norm(goal_fit.position() - start.position());
+    std::vector<Pose2> band;
+    if (planar_length(poses) > 1.5 * direct + 1.0 && m.band_route(start, goal_fit, band) &&
+        planar_length(band) < planar_length(poses)) {
+      poses = std::move(band);
+      return done(PathSource::band_grid);
+    }
+    return done(PathSource::grid);
+  }
   if (m.band_route(start, goal_fit, poses)) return done(PathSource::band_grid);
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);

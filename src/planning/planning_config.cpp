@@ -74,6 +74,9 @@ std::string check(const PlanningConfig& c) {
   if (!non_negative(c.max_yaw_rate)) return fail("max_yaw_rate", c.max_yaw_rate, "must be >= 0");
   if (!non_negative(c.slow_down_distance)) return fail("slow_down_distance", c.slow_down_distance, "must be >= 0");
   if (!positive(c.worker_period) || c.worker_period > 1.0) return fail("worker_period", c.worker_period, "must be in (0, 1] s");
+  if (!(c.live_period >= 0.0) || c.live_period > 5.0) return fail("live_period", c.live_period, "must be in [0, 5] s");
+  if (!(c.live_prior_gap >= 0.0) || c.live_prior_gap > 1.0) return fail("live_prior_gap", c.live_prior_gap, "must be in [0, 1] m");
+  if (!(c.live_replan_gain >= 0.0) || c.live_replan_gain > 100.0) return fail("live_replan_gain", c.live_replan_gain, "must be in [0, 100] m");
   return {};
 }
 

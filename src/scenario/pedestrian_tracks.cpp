@@ -23,14 +23,19 @@ PedestrianTracks load_pedestrian_tracks(const std::string& path) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::istringstream s(line);
     double v[4];
+    std::string tokens[4];
     for (int i = 0; i < 4; ++i) {
-      std::string tok;
+      std::string& tok = tokens[i];
       if (!(s >> tok)) throw InputError(path, kFields[i], "", "missing column (expected frame id x y)", line_no);
       char* end = nullptr;
       v[i] = std::strtod(tok.c_str(), &end);
       if (*end != '\0' || !std::isfinite(v[i])) throw InputError(path, kFields[i], tok, "expected a finite number", line_no);
     }
-    if (v[1] != std::floor(v[1])) throw InputError(path, "id", std::to_string(v[1]), "expected a whole number", line_no);
+    // Ids are written as floats; beyond 2^53 they are neither exact nor (past 2^63) a long long,
+    // and the cast below would be undefined behaviour (a fuzzing finding, tests/regressions).
+    if (v[1] != std::floor(v[1]) || std::fabs(v[1]) > 9007199254740992.0) {
+      throw InputError(path, "id", tokens[1], "expected a whole number of at most 2^53", line_no);
+    }
     out.by_id[static_cast<long long>(v[1])].push_back(TrackSample{v[0], Vec2{v[2], v[3]}});
   }
   for (auto& [id, samples] : out.by_id) {

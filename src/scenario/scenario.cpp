@@ -131,7 +131,11 @@ CrowdSpec read_crowd(const yaml::Fields& f, const std::string& scenario_path, co
   c.radius = f.number_in("radius", 0.25, 0.05, 1.0);
   if (f.has("exclude")) {
     for (const double id : f.numbers("exclude")) {
-      if (id != std::floor(id)) f.fail("exclude", std::to_string(id), "pedestrian ids are whole numbers");
+      // Beyond 2^53 an id is not exact, and casting 1e300 to long long is undefined behaviour
+      // (a fuzzing finding, tests/regressions).
+      if (id != std::floor(id) || std::fabs(id) > 9007199254740992.0) {
+        f.fail("exclude", std::to_string(id), "pedestrian ids are whole numbers of at most 2^53");
+      }
       c.exclude.push_back(static_cast<long long>(id));
     }
   }
@@ -201,8 +205,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& path) {
   const yaml::Fields f(root, path);
   Scenario s;
   s.file = path;
-  s.version = static_cast<int>(f.integer("version"));
-  if (s.version != 1) f.fail("version", std::to_string(s.version), "unsupported version (this reader knows 1)");
+  // Compared before narrowing: static_cast<int>(4294967297) is 1 (a fuzzing finding).
+  const long long version = f.integer("version");
+  if (version != 1) f.fail("version", std::to_string(version), "unsupported version (this reader knows 1)");
+  s.version = 1;
   s.name = f.text("name");
   if (s.name.empty()) f.fail("name", "", "must not be empty");
   s.map = f.text("map");

@@ -8,7 +8,10 @@ class Episode {
   enum class Edge { none, started, ended };
 
   void set_gap(double gap_s) noexcept { gap_ = gap_s; }
-  void reset() noexcept { open_ = false; start_ = last_end_ = 0.0; }
+  void reset() noexcept {
+    open_ = false;
+    start_ = last_end_ = 0.0;
+  }
 
   /// The cycle covering (t0, t1] with the condition on or off. On `ended`, start() and
   /// duration() describe the episode that just closed.

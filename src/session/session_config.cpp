@@ -13,15 +13,20 @@ std::string fail(const char* key, T value, const char* rule) {
   s << "session." << key << " = " << value << ": " << rule;
   return s.str();
 }
-bool positive(double v) { return std::isfinite(v) && v > 0.0; }
-bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
+bool positive(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
+bool non_negative(double v) {
+  return std::isfinite(v) && v >= 0.0;
+}
 }  // namespace
 
 std::string SessionConfig::check() const {
   if (!positive(moving_speed_mps)) return fail("moving_speed_mps", moving_speed_mps, "must be > 0");
   if (!non_negative(min_stop_s)) return fail("min_stop_s", min_stop_s, "must be >= 0");
   if (!positive(max_gap_s)) return fail("max_gap_s", max_gap_s, "must be > 0");
-  if (!(push_confidence > 0.0 && push_confidence <= 1.0)) return fail("push_confidence", push_confidence, "must be in (0, 1]");
+  if (!(push_confidence > 0.0 && push_confidence <= 1.0))
+    return fail("push_confidence", push_confidence, "must be in (0, 1]");
   if (!positive(push_force_n)) return fail("push_force_n", push_force_n, "must be > 0");
   if (!non_negative(merge_gap_s)) return fail("merge_gap_s", merge_gap_s, "must be >= 0");
   if (!(takeover_compliance >= 0.0 && takeover_compliance <= 1.0))

@@ -11,7 +11,9 @@ namespace walkmate::session {
 namespace {
 using nlohmann::json;
 
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json num(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 json status_table(const std::vector<StatusTime>& v) {
   json j = json::object();
@@ -32,10 +34,15 @@ std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
 
   json stops = json::array();
   for (const StopEpisode& e : s.stop_episodes)
-    stops.push_back({{"start_s", num(e.start_s)}, {"duration_s", num(e.duration_s)}, {"x_m", num(e.position.x)},
+    stops.push_back({{"start_s", num(e.start_s)},
+                     {"duration_s", num(e.duration_s)},
+                     {"x_m", num(e.position.x)},
                      {"y_m", num(e.position.y)}});
-  j["stops"] = {{"count", s.stops},           {"total_s", num(s.stopped_time_s)}, {"mean_s", num(s.mean_stop_s)},
-                {"longest_s", num(s.longest_stop_s)}, {"episodes", stops}};
+  j["stops"] = {{"count", s.stops},
+                {"total_s", num(s.stopped_time_s)},
+                {"mean_s", num(s.mean_stop_s)},
+                {"longest_s", num(s.longest_stop_s)},
+                {"episodes", stops}};
 
   j["pushes"] = {{"count", s.pushes},
                  {"time_s", num(s.pushing_time_s)},
@@ -62,16 +69,16 @@ std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
   j["statuses"] = status_table(s.statuses);
   j["safety_stops"] = status_table(s.safety_stops);
   j["fault_stops"] = status_table(s.fault_stops);
-  j["thermal"] = {{"thermal_stops", s.thermal_stops},
-                  {"thermal_stop_s", num(s.thermal_stop_s)},
-                  {"limited_count", s.thermal_limited},
-                  {"limited_s", num(s.thermal_limited_s)},
-                  {"warnings", s.thermal_warnings},
-                  {"warning_s", num(s.thermal_warning_s)},
-                  {"ask_less_load_s", num(s.ask_less_load_s)},
-                  {"max_knee_temperature_c", s.knee_temperature_known ? num(s.max_knee_temperature_c) : json(nullptr)},
-                  {"max_knee_temperature_t_s",
-                   s.knee_temperature_known ? num(s.max_knee_temperature_t_s) : json(nullptr)}};
+  j["thermal"] = {
+      {"thermal_stops", s.thermal_stops},
+      {"thermal_stop_s", num(s.thermal_stop_s)},
+      {"limited_count", s.thermal_limited},
+      {"limited_s", num(s.thermal_limited_s)},
+      {"warnings", s.thermal_warnings},
+      {"warning_s", num(s.thermal_warning_s)},
+      {"ask_less_load_s", num(s.ask_less_load_s)},
+      {"max_knee_temperature_c", s.knee_temperature_known ? num(s.max_knee_temperature_c) : json(nullptr)},
+      {"max_knee_temperature_t_s", s.knee_temperature_known ? num(s.max_knee_temperature_t_s) : json(nullptr)}};
   j["min_clearance"] = s.clearance_known ? json{{"clearance_m", num(s.min_clearance_m)},
                                                 {"t_s", num(s.min_clearance_t_s)},
                                                 {"x_m", num(s.min_clearance_position.x)},
@@ -80,9 +87,8 @@ std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
   json points = json::array();
   for (const PathPoint& p : s.path)
     points.push_back({num(p.t), num(p.position.x), num(p.position.y), num(p.compliance)});
-  j["path"] = {{"spacing_m", num(s.path_spacing_m)},
-               {"columns", {"t_s", "x_m", "y_m", "compliance"}},
-               {"points", points}};
+  j["path"] = {
+      {"spacing_m", num(s.path_spacing_m)}, {"columns", {"t_s", "x_m", "y_m", "compliance"}}, {"points", points}};
   j["cycles"] = s.cycles;
   j["pauses"] = s.pauses;
   j["dropped_episodes"] = s.dropped_episodes;

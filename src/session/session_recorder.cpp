@@ -30,15 +30,22 @@ void SessionRecorder::configure(const SessionConfig& config, const OccupancyGrid
   impl_->configured = true;
 }
 
-bool SessionRecorder::configured() const noexcept { return impl_ && impl_->configured; }
+bool SessionRecorder::configured() const noexcept {
+  return impl_ && impl_->configured;
+}
 
-const SessionConfig& SessionRecorder::config() const { return impl_->state.config; }
+const SessionConfig& SessionRecorder::config() const {
+  static const SessionConfig kDefaults;  // a moved-from recorder still answers
+  return impl_ ? impl_->state.config : kDefaults;
+}
 
 void SessionRecorder::reset() noexcept {
   if (impl_) impl_->state.reset();
 }
 
-void SessionRecorder::record(const StepInput& in, const StepOutput& out) noexcept { record(in, out, nullptr); }
+void SessionRecorder::record(const StepInput& in, const StepOutput& out) noexcept {
+  record(in, out, nullptr);
+}
 
 void SessionRecorder::record(const StepInput& in, const StepOutput& out, const intent::IntentOutput* intent) noexcept {
   if (!configured()) return;

@@ -77,8 +77,8 @@ namespace {
 // The trial's limits and the therapist's settings (backward off, turning for east/west) are not
 // the robot taking over: only obstacle-driven shaping (or none: the blend's own choice) is.
 bool obstacle_shaped(ActiveConstraint c) noexcept {
-  return c == ActiveConstraint::none || c == ActiveConstraint::obstacle_direction ||
-         c == ActiveConstraint::clearance || c == ActiveConstraint::stop;
+  return c == ActiveConstraint::none || c == ActiveConstraint::obstacle_direction || c == ActiveConstraint::clearance ||
+         c == ActiveConstraint::stop;
 }
 
 double speed_of(const StepInput& in, Vec2 pose, Vec2 prev_pose, bool have_prev, double dt) noexcept {
@@ -120,9 +120,12 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
   // --- walking, stops -------------------------------------------------------------------------
   const double speed = speed_of(in, pose, prev_pose, had_pose && have_pose, dt);
   const bool moving = speed > config.moving_speed_mps;
-  distance += speed * dt;
   max_speed = std::max(max_speed, speed);
-  if (moving) walking_time += dt;
+  if (moving) {
+    // Only while walking: odometry jitter of a robot standing still would add up over an hour.
+    distance += speed * dt;
+    walking_time += dt;
+  }
   if (moving && still) {
     end_stop(t0);
     still = false;
@@ -136,9 +139,14 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
   // --- pushes ---------------------------------------------------------------------------------
   const bool pushing = out.intent_confidence >= config.push_confidence || out.push_force_n >= config.push_force_n;
   switch (push.update(pushing, t0, t1)) {
-    case Episode::Edge::started: ++pushes; break;
-    case Episode::Edge::ended: pushing_time_episodes += push.duration(); break;
-    case Episode::Edge::none: break;
+    case Episode::Edge::started:
+      ++pushes;
+      break;
+    case Episode::Edge::ended:
+      pushing_time_episodes += push.duration();
+      break;
+    case Episode::Edge::none:
+      break;
   }
   if (pushing && dt > 0.0 && std::isfinite(out.push_force_n)) {
     const double f = std::max(0.0, out.push_force_n);
@@ -155,14 +163,15 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
   compliance_time += rc * dt;
   pending_compliance = std::min(pending_compliance, rc);
   const bool safety = stage_of(out.status) == 2;
-  const bool low = rc < config.takeover_compliance &&
-                   dot(out.intent.linear(), out.obstacle_direction) > config.takeover_toward_mps;
-  const Twist2 diff{out.command.vx - out.intent.vx, out.command.vy - out.intent.vy, out.command.omega - out.intent.omega};
+  const bool low =
+      rc < config.takeover_compliance && dot(out.intent.linear(), out.obstacle_direction) > config.takeover_toward_mps;
+  const Twist2 diff{out.command.vx - out.intent.vx, out.command.vy - out.intent.vy,
+                    out.command.omega - out.intent.omega};
   // Only while the person asks for something: the robot slowing down after a push ends is not
   // taking over.
-  const bool deviates = pushing && obstacle_shaped(out.active_constraint) &&
-                        (diff.speed() > config.takeover_deviation_mps ||
-                         std::fabs(diff.omega) > config.takeover_deviation_radps);
+  const bool deviates =
+      pushing && obstacle_shaped(out.active_constraint) &&
+      (diff.speed() > config.takeover_deviation_mps || std::fabs(diff.omega) > config.takeover_deviation_radps);
   const bool taken = safety || low || deviates;
   switch (takeover.update(taken, t0, t1)) {
     case Episode::Edge::started:
@@ -170,7 +179,7 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
       takeover_kept = takeover_n < takeover_buf.size();
       if (takeover_kept) {
         const TakeoverReason why = safety ? TakeoverReason::safety_status
-                                 : low    ? TakeoverReason::low_compliance
+                                   : low  ? TakeoverReason::low_compliance
                                           : TakeoverReason::deviation;
         takeover_buf[takeover_n++] = TakeoverEpisode{t0, 0.0, pose, rc, why};
       } else {
@@ -182,7 +191,8 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
       if (takeover_kept) takeover_buf[takeover_n - 1].duration_s = takeover.duration();
       takeover_kept = false;
       break;
-    case Episode::Edge::none: break;
+    case Episode::Edge::none:
+      break;
   }
   if (taken && takeover_kept) {
     TakeoverEpisode& e = takeover_buf[takeover_n - 1];
@@ -192,7 +202,12 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
   // --- statuses -------------------------------------------------------------------------------
   const std::size_t slot = status_slot(out.status);
   status_s[slot] += dt;
-  if (slot != last_slot) ++status_entries[slot];
+  // A status that flickers (a stop that releases for a cycle or two) is one episode, not dozens:
+  // an entry counts when the status was away for at least merge_gap_s.
+  if (slot != last_slot && (status_entries[slot] == 0 || t0 - status_last_end[slot] >= config.merge_gap_s)) {
+    ++status_entries[slot];
+  }
+  status_last_end[slot] = t1;
   last_slot = slot;
 
   // --- heat -----------------------------------------------------------------------------------
@@ -213,9 +228,14 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
   if (intent) {
     heat(intent->knee_temperature);
     switch (warning.update(intent->thermal != intent::ThermalState::normal, t0, t1)) {
-      case Episode::Edge::started: ++warnings; break;
-      case Episode::Edge::ended: warning_time += warning.duration(); break;
-      case Episode::Edge::none: break;
+      case Episode::Edge::started:
+        ++warnings;
+        break;
+      case Episode::Edge::ended:
+        warning_time += warning.duration();
+        break;
+      case Episode::Edge::none:
+        break;
     }
     if (intent->ask_less_load) less_load_time += dt;
   }

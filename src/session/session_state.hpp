@@ -42,9 +42,9 @@ struct SessionState {
   double distance = 0.0, walking_time = 0.0, max_speed = 0.0;
   bool have_pose = false;
   Vec2 pose{}, prev_pose{};
-  bool has_moved = false;     // moved since the start or the last stop
-  bool still = true;          // below the moving speed now
-  double still_since = 0.0;   // session time the current still period began
+  bool has_moved = false;    // moved since the start or the last stop
+  bool still = true;         // below the moving speed now
+  double still_since = 0.0;  // session time the current still period began
   Vec2 still_position{};
   int stops = 0;
   double stopped_time = 0.0, longest_stop = 0.0;
@@ -70,8 +70,9 @@ struct SessionState {
 
   // --- statuses and heat ----------------------------------------------------------------------
   std::array<double, kStatusSlots> status_s{};
-  std::array<int, kStatusSlots> status_entries{};
-  std::size_t last_slot = kStatusSlots;  // none yet
+  std::array<int, kStatusSlots> status_entries{};      // episodes, merged like pushes (merge_gap_s)
+  std::array<double, kStatusSlots> status_last_end{};  // end of each status's last cycle
+  std::size_t last_slot = kStatusSlots;                // none yet
   Episode warning;
   int warnings = 0;
   double warning_time = 0.0, less_load_time = 0.0;

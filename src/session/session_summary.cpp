@@ -11,9 +11,12 @@ namespace walkmate::session {
 
 const char* to_string(TakeoverReason r) noexcept {
   switch (r) {
-    case TakeoverReason::low_compliance: return "low_compliance";
-    case TakeoverReason::deviation: return "deviation";
-    case TakeoverReason::safety_status: return "safety_status";
+    case TakeoverReason::low_compliance:
+      return "low_compliance";
+    case TakeoverReason::deviation:
+      return "deviation";
+    case TakeoverReason::safety_status:
+      return "safety_status";
   }
   return "unknown";
 }

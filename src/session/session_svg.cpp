@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <vector>
 
 #include "walkmate/session/session_report.hpp"
 
@@ -27,19 +28,32 @@ std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '\'': o += "&apos;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '\'':
+        o += "&apos;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
 }
 
 // R_c quantised to tenths so a path of tens of thousands of points becomes few polylines.
-int compliance_step(double rc) { return static_cast<int>(std::lround(std::clamp(rc, 0.0, 1.0) * 10.0)); }
+int compliance_step(double rc) {
+  return static_cast<int>(std::lround(std::clamp(rc, 0.0, 1.0) * 10.0));
+}
 
 // R_c from 1 (green) through yellow to 0 (red), as the benchmark's pictures colour it.
 std::string compliance_colour(double rc) {
@@ -141,29 +155,39 @@ void path_layer(std::string& out, const SessionSummary& s, const View& v) {
   }
   out += "</g>\n";
   const Vec2 a = s.path.front().position, b = s.path.back().position;
-  out += fmt("<circle cx='%.1f' cy='%.1f' r='7' fill='#ffffff' stroke='#000' stroke-width='2'/>\n", v.px(a.x), v.py(a.y));
+  out +=
+      fmt("<circle cx='%.1f' cy='%.1f' r='7' fill='#ffffff' stroke='#000' stroke-width='2'/>\n", v.px(a.x), v.py(a.y));
   // Labels below-left of the ends: takeover numbers sit above-right of their rings.
-  out += fmt("<text x='%.1f' y='%.1f' font-size='13' font-weight='bold' text-anchor='end'>start</text>\n", v.px(a.x) - 10,
-             v.py(a.y) + 20);
+  out += fmt("<text x='%.1f' y='%.1f' font-size='13' font-weight='bold' text-anchor='end'>start</text>\n",
+             v.px(a.x) - 10, v.py(a.y) + 20);
   out += fmt("<circle cx='%.1f' cy='%.1f' r='7' fill='#000'/>\n", v.px(b.x), v.py(b.y));
   out += fmt("<text x='%.1f' y='%.1f' font-size='13' font-weight='bold' text-anchor='end'>end</text>\n", v.px(b.x) - 10,
              v.py(b.y) + 20);
 }
 
 void marks_layer(std::string& out, const SessionSummary& s, const View& v) {
-  for (const StopEpisode& e : s.stop_episodes) {
-    out += fmt("<rect x='%.1f' y='%.1f' width='12' height='12' fill='#2060d0' stroke='#fff' stroke-width='1.5'>"
-               "<title>stop %.0f s at %.0f s</title></rect>\n",
-               v.px(e.position.x) - 6, v.py(e.position.y) - 6, e.duration_s, e.start_s);
-  }
   int n = 0;
+  std::vector<Vec2> labels;
   for (const TakeoverEpisode& e : s.takeover_episodes) {
     ++n;
-    out += fmt("<circle cx='%.1f' cy='%.1f' r='11' fill='none' stroke='#d01010' stroke-width='3'>"
-               "<title>takeover %d: %s, %.1f s, min R_c %.2f</title></circle>\n",
-               v.px(e.position.x), v.py(e.position.y), n, to_string(e.reason), e.duration_s, e.min_compliance);
-    out += fmt("<text x='%.1f' y='%.1f' font-size='12' fill='#d01010' font-weight='bold'>%d</text>\n",
-               v.px(e.position.x) + 12, v.py(e.position.y) - 10, n);
+    out +=
+        fmt("<circle cx='%.1f' cy='%.1f' r='11' fill='none' stroke='#d01010' stroke-width='3'>"
+            "<title>takeover %d: %s, %.1f s, min R_c %.2f</title></circle>\n",
+            v.px(e.position.x), v.py(e.position.y), n, to_string(e.reason), e.duration_s, e.min_compliance);
+    // A number that would sit on an earlier one is left out (the ring and its tooltip stay).
+    const Vec2 at{v.px(e.position.x) + 12, v.py(e.position.y) - 10};
+    bool crowded = false;
+    for (const Vec2& l : labels) crowded = crowded || squared_norm(l - at) < 14.0 * 14.0;
+    if (crowded) continue;
+    labels.push_back(at);
+    out += fmt("<text x='%.1f' y='%.1f' font-size='12' fill='#d01010' font-weight='bold'>%d</text>\n", at.x, at.y, n);
+  }
+  // Stops on top of the rings: a stop is often where the robot took over.
+  for (const StopEpisode& e : s.stop_episodes) {
+    out +=
+        fmt("<rect x='%.1f' y='%.1f' width='12' height='12' fill='#2060d0' stroke='#fff' stroke-width='1.5'>"
+            "<title>stop %.0f s at %.0f s</title></rect>\n",
+            v.px(e.position.x) - 6, v.py(e.position.y) - 6, e.duration_s, e.start_s);
   }
   if (s.clearance_known) {
     const double x = v.px(s.min_clearance_position.x), y = v.py(s.min_clearance_position.y);
@@ -183,26 +207,39 @@ void panel(std::string& out, const SessionSummary& s, const std::string& title) 
            "</text>\n";
     y += size + 8;
   };
-  line(title, 17, "bold");
+  // A long title is split before its "(controller)" part, or shrunk, to stay in the panel.
+  const std::size_t paren = title.rfind(" (");
+  if (title.size() > 30 && paren != std::string::npos && paren > 0) {
+    line(title.substr(0, paren), paren > 30 ? 13 : 17, "bold");
+    line(title.substr(paren + 1), 15, "bold");
+  } else {
+    line(title, title.size() > 30 ? 13 : 17, "bold");
+  }
   y += 4;
   line("Session " + mmss(s.session_time_s) + ", walking " + mmss(s.walking_time_s));
   line(fmt("Distance walked %.1f m", s.distance_m));
   line(fmt("Speed %.2f m/s mean, %.2f max", s.mean_walking_speed_mps, s.max_speed_mps));
   line(fmt("Stops %d (%.0f s, longest %.0f s)", s.stops, s.stopped_time_s, s.longest_stop_s));
   line(fmt("Pushes %d (%.0f s pushing)", s.pushes, s.pushing_time_s));
-  line(fmt("Push force %.1f +/- %.1f N (max %.1f)", s.mean_push_force_n, s.push_force_std_n, s.max_push_force_n));
+  if (s.pushes > 0) {
+    line(fmt("Push force %.1f +/- %.1f N (max %.1f)", s.mean_push_force_n, s.push_force_std_n, s.max_push_force_n));
+  } else {
+    line("Push force: no pushes (follow mode?)");
+  }
   line(fmt("Takeovers %d (%.1f s), mean R_c %.2f", s.takeovers, s.takeover_time_s, s.mean_compliance));
   if (s.safety_stops.empty()) {
     line("Safety stops: none");
   } else {
-    for (const StatusTime& st : s.safety_stops) line(fmt("Safety stop %s %dx (%.1f s)", st.name.c_str(), st.episodes, st.seconds));
+    for (const StatusTime& st : s.safety_stops)
+      line(fmt("Safety stop %s %dx (%.1f s)", st.name.c_str(), st.episodes, st.seconds));
   }
   if (s.knee_temperature_known) {
     line(fmt("Knee max %.1f C, thermal stops %d", s.max_knee_temperature_c, s.thermal_stops));
   } else {
     line(fmt("Thermal stops %d", s.thermal_stops));
   }
-  if (s.clearance_known) line(fmt("Closest approach %.2f m at %s", s.min_clearance_m, mmss(s.min_clearance_t_s).c_str()));
+  if (s.clearance_known)
+    line(fmt("Closest approach %.2f m at %s", s.min_clearance_m, mmss(s.min_clearance_t_s).c_str()));
 
   // Legend.
   y += 12;
@@ -234,9 +271,10 @@ std::string session_svg_text(const SessionSummary& s, const OccupancyGrid* map, 
   const double W = kMargin * 2 + kPlotW + kPanelW, H = kMargin * 2 + kPlotH;
   std::string out;
   out += "<?xml version='1.0' encoding='UTF-8'?>\n";
-  out += fmt("<svg xmlns='http://www.w3.org/2000/svg' width='%.0f' height='%.0f' viewBox='0 0 %.0f %.0f' "
-             "font-family='DejaVu Sans, Arial, sans-serif'>\n",
-             W, H, W, H);
+  out +=
+      fmt("<svg xmlns='http://www.w3.org/2000/svg' width='%.0f' height='%.0f' viewBox='0 0 %.0f %.0f' "
+          "font-family='DejaVu Sans, Arial, sans-serif'>\n",
+          W, H, W, H);
   out += "<title>" + xml_escape(title) + "</title>\n";
   out += fmt("<rect x='0' y='0' width='%.0f' height='%.0f' fill='#ffffff'/>\n", W, H);
   out += fmt("<clipPath id='plot'><rect x='%.0f' y='%.0f' width='%.0f' height='%.0f'/></clipPath>\n", kMargin, kMargin,
@@ -246,8 +284,8 @@ std::string session_svg_text(const SessionSummary& s, const OccupancyGrid* map, 
   path_layer(out, s, v);
   marks_layer(out, s, v);
   out += "</g>\n";
-  out += fmt("<rect x='%.0f' y='%.0f' width='%.0f' height='%.0f' fill='none' stroke='#999'/>\n", kMargin, kMargin, kPlotW,
-             kPlotH);
+  out += fmt("<rect x='%.0f' y='%.0f' width='%.0f' height='%.0f' fill='none' stroke='#999'/>\n", kMargin, kMargin,
+             kPlotW, kPlotH);
   panel(out, s, title);
   out += "</svg>\n";
   return out;

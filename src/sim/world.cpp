@@ -95,7 +95,22 @@ void World::step_crowd(double dt, const Polygon& footprint_map, double keep_away
     const double keep = std::min(reach, d_now);
     if (d_next < keep) {
       if (keep > 1e-6 && d_next > 1e-6) {
-        next = near + normalized(next - near) * keep;  // slide round the robot
+        const Vec2 normal = normalized(next - near);
+        next = near + normal * keep;  // slide round the robot
+        if (norm(next - crowd_pos_[i]) < 0.5 * norm(step)) {
+          // Head-on against a flat face the slide stalls: step sideways, round the side of the
+          // robot away from its centre (the shorter way round, and it does not flip-flop), and
+          // stay at the kept distance.
+          const Vec2 side{-normal.y, normal.x};
+          Vec2 centre{};
+          for (const Vec2& v : footprint_map) centre += v;
+          centre = centre / static_cast<double>(std::max<std::size_t>(footprint_map.size(), 1));
+          const double sign = dot(side, centre - crowd_pos_[i]) > 0.0 ? -1.0 : 1.0;
+          const Vec2 moved = next + side * (sign * norm(step));
+          Vec2 near2;
+          const double d2 = point_polygon_distance(footprint_map, moved, &near2);
+          next = d2 > 1e-6 ? near2 + normalized(moved - near2) * keep : crowd_pos_[i];
+        }
       } else {
         next = crowd_pos_[i];
       }

@@ -11,10 +11,12 @@
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
+// Counts only on the thread that sets it: with the planner on, its worker allocates by design.
+thread_local bool t_counting = false;
 }  // namespace
 
 void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (g_counting.load(std::memory_order_relaxed) || t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
@@ -34,5 +36,35 @@ TEST(StepAllocations, TheStepNeverAllocates) {
     loop.step(forward_push(i % 500 < 400 ? 18.0 : 0.0));
   }
   g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+// With the planner on and the front laser seeing an obstacle the map lacks, the step also fills
+// the live-obstacle snapshot and hands it to the planner (decimated): still nothing allocated on
+// the step's thread while the worker replans around it.
+TEST(StepAllocations, LiveObstaclesToThePlannerAllocateNothingOnTheStep) {
+  Loop loop(Loop::defaults(), walkmate::testing::corridor_grid());
+  walkmate::SharedControllerConfig c = Loop::defaults();
+  c.use_planner = true;
+  loop.controller.configure(c, walkmate::testing::corridor_grid());
+  for (int i = 0; i < 60; ++i) loop.step(walkmate::body::Push{});  // calibration again
+  loop.controller.set_locked(false);
+  const auto step_with_obstacle = [&](int i) {
+    loop.body.step(0.02, forward_push(i % 500 < 400 ? 18.0 : 0.0));
+    loop.fill_inputs();
+    // A 0.6 m wide object 1.5 m ahead (front laser, centre beams), moving a little so the
+    // snapshot changes; the rest of the beams see nothing.
+    auto& front = loop.in.sensors.lasers[0].value;
+    for (int b = 5; b <= 9; ++b) front.ranges[static_cast<std::size_t>(b)] = static_cast<float>(1.5 + 0.1 * ((i / 25) % 3));
+    loop.controller.step(loop.in, loop.out);
+    loop.velocity = loop.out.command;
+    loop.pose = walkmate::integrate(loop.pose, loop.velocity, 0.02);
+    loop.now += 0.02;
+  };
+  for (int i = 0; i < 100; ++i) step_with_obstacle(i);  // warm up
+  g_allocations = 0;
+  t_counting = true;
+  for (int i = 0; i < 2000; ++i) step_with_obstacle(i);
+  t_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
 }

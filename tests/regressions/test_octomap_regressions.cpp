@@ -55,3 +55,44 @@ TEST(OctomapRegression, ValidFilesStillLoad) {
 
 }  // namespace
 }  // namespace walkmate
+
+namespace walkmate {
+namespace {
+
+// The fuzzer's .ot: a prior whose leaves are far larger than the grid (a coarse or absurd
+// resolution). project() sampled every leaf n x n times at the grid's resolution over the
+// whole leaf, billions of samples: it hung (libFuzzer timeout). Now only the samples over
+// the grid are visited, so projecting it into an 8 m x 8 m grid is immediate.
+TEST(OctomapRegression, CoarseLeafProjectsWithoutHanging) {
+  LiveMap map;
+  map.configure(PerceptionConfig{}, pepper_sensor_layout());
+  ASSERT_NO_THROW(map.load_octomap_file(regressions::data_path("octomap", "coarse_leaf_projection.ot")));
+  OccupancyGrid grid(80, 80, 0.1, Pose2{-4.0, -4.0, 0.0});
+  map.project(grid);  // the test's CTest timeout catches a hang
+  EXPECT_EQ(grid.width(), 80);
+}
+
+}  // namespace
+}  // namespace walkmate
+
+namespace walkmate {
+namespace {
+
+// A header whose "data" line is the end of the file: the check's own first version took
+// tellg() == -1 as the stream's offset (UBSan: unsigned offset overflowed, found by
+// fuzz_octomap). An empty node stream is refused as truncated.
+TEST(OctomapRegression, HeaderEndingAtDataIsTruncated) {
+  const auto dir = regressions::scratch_dir("octomap_header_only");
+  const std::string path = (dir / "header_only.bt").string();
+  regressions::write_bytes(path, "# Octomap OcTree binary file\nid OcTree\nsize 1\nres 0.1\ndata");
+  LiveMap map;
+  try {
+    map.load_octomap_file(path);
+    FAIL() << "a .bt without nodes loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("ends early"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace walkmate

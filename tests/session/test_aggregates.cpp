@@ -183,6 +183,26 @@ TEST(SessionAggregates, LowComplianceAlongAWallIsNotATakeover) {
   EXPECT_NEAR(s.mean_compliance, 0.1, 1e-9);
 }
 
+TEST(SessionAggregates, FlickeringSafetyStopIsOneEpisode) {
+  SessionRecorder rec;
+  rec.configure(SessionConfig{});
+  Sequence seq(rec);
+  seq.begin(still());
+  // collision_predicted for 0.2 s, ok for 0.1 s, five times: one stop; then ok for 1 s and one more.
+  double t = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    seq.run(t += 0.2, still(Status::collision_predicted));
+    seq.run(t += 0.1, still(Status::ok));
+  }
+  seq.run(t += 1.0, still(Status::ok));
+  seq.run(t += 0.2, still(Status::collision_predicted));
+  const SessionSummary s = rec.summary();
+  ASSERT_EQ(s.safety_stops.size(), 1u);
+  EXPECT_EQ(s.safety_stops[0].episodes, 2);
+  EXPECT_NEAR(s.safety_stops[0].seconds, 1.2, 1e-9);
+  EXPECT_EQ(s.takeovers, 2);  // the takeover episodes merge the same way
+}
+
 TEST(SessionAggregates, FlickeringPushIsOneEpisodeAndPausesAreNotSessionTime) {
   SessionRecorder rec;
   rec.configure(SessionConfig{});

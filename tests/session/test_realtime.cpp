@@ -21,8 +21,12 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 using namespace walkmate;
 using namespace walkmate::session;
@@ -44,7 +48,8 @@ class PatternController final : public Controller {
     out.obstacle_direction = k % 600 < 300 ? Vec2{1.0, 0.0} : Vec2{0.0, -1.0};
     out.command = k % 500 < 20 ? Twist2{} : out.intent;
     out.active_constraint = k % 2 ? ActiveConstraint::none : ActiveConstraint::acceleration;
-    out.clearance_m = k % 1000 == 3 ? std::numeric_limits<double>::quiet_NaN() : 0.3 + 0.001 * static_cast<double>(k % 97);
+    out.clearance_m =
+        k % 1000 == 3 ? std::numeric_limits<double>::quiet_NaN() : 0.3 + 0.001 * static_cast<double>(k % 97);
     ++steps;
     return out.status;
   }
@@ -68,7 +73,7 @@ TEST(SessionRealtime, RecordNeverAllocates) {
   g_counting = true;
   for (int round = 0; round < 2; ++round) {
     double x = 0.0;
-    for (long k = 0; k < 30000; ++k) {  // 10 minutes at 50 Hz
+    for (long k = 0; k < 30000; ++k) {                                   // 10 minutes at 50 Hz
       in.now = static_cast<double>(k) * 0.02 + (k > 20000 ? 5.0 : 0.0);  // one pause
       const double v = (k / 250) % 3 == 0 ? 0.0 : 0.3;
       x += v * 0.02;

@@ -35,7 +35,7 @@ TEST(SimSensors, FrontLaserSeesTheWallAtItsRate) {
     if (f.received() && f.stamp != last_stamp) ++frames, last_stamp = f.stamp;
   }
   EXPECT_NEAR(frames, 67, 2);  // 6.66 Hz
-  const LaserSpec& spec = pepper_sensor_layout().lasers[0];
+  const LaserSpec spec = pepper_sensor_layout().lasers[0];  // a copy: the layout is a temporary
   const auto& f = s.frame().lasers[0].value;
   ASSERT_EQ(f.beam_count, 15);
   for (int b = 0; b < 15; ++b) {

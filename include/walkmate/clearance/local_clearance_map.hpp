@@ -15,6 +15,7 @@
 #include "walkmate/clearance/clearance_types.hpp"
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/clearance/footprint.hpp"
+#include "walkmate/clearance/live_obstacles.hpp"
 #include "walkmate/core/sensor_data.hpp"
 #include "walkmate/core/sensor_layout.hpp"
 #include "walkmate/core/status.hpp"
@@ -75,9 +76,17 @@ class LocalClearanceMap {
   bool is_obstacle_at(Vec2 map_point) const noexcept;
   /// Window cells holding a live (undecayed) hit after the last update.
   int live_cells() const noexcept { return live_count_; }
+  /// Fills `out` with the window cells holding an undecayed laser hit that is not a prior
+  /// obstacle and lies farther than prior_gap_m (per axis) from one: what the planner must
+  /// learn beyond its map. Laser hits only: a sonar echo marks its whole 60 deg arc and a bumper
+  /// hit lies on the shell, both right for the real-time clearance but they would wall off free
+  /// corridor (or the robot's own pose) for the planner. The gap drops the prior's own walls seen
+  /// a cell or two off (localisation error, walls drawn thinner than they are). Nearest rings first when more than the capacity.
+  void live_obstacles(LiveObstacles& out, double prior_gap_m) const noexcept;
 
  private:
-  void mark_hit(Vec2 map_point, double stamp) noexcept;
+  void mark_hit(Vec2 map_point, double stamp, bool laser) noexcept;
+  bool prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept;
   void clear_ray(Vec2 from, Vec2 to) noexcept;
   std::size_t slot_of(std::int64_t gx, std::int64_t gy) const noexcept;
   bool prior_obstacle(Vec2 map_point) const noexcept;
@@ -99,6 +108,7 @@ class LocalClearanceMap {
   int live_count_ = 0;
   std::vector<double> hit_time_;     // per slot: stamp of the live hit, or -inf
   std::vector<std::int64_t> hit_key_;// per slot: which global cell the slot holds
+  std::vector<std::uint8_t> hit_laser_;// per slot: a laser beam (not only a sonar / bumper) marked it
   std::vector<std::uint8_t> mask_;   // window cells, row-major, row 0 = min y
   std::vector<double> last_laser_stamp_, last_sonar_stamp_;
   double last_contact_stamp_ = 0.0;

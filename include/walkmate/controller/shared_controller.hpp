@@ -60,6 +60,12 @@ struct SharedControllerConfig {
   BlendConfig blend = shared_blend_defaults();
   SafetyConfig safety;
   bool use_planner = true;               ///< false: the corridor suggests "stand still"
+  /// Simulation only: plan on the step's thread every inline_planning_period_s of step time
+  /// instead of on the worker thread, so that a simulated run (faster than real time) is
+  /// deterministic and sees the planner at a fixed rate. The planning time is left out of
+  /// StepOutput::step_duration_s. Never on the robot: there the step must not block.
+  bool inline_planning = false;
+  double inline_planning_period_s = 0.2;
   PlanningConfig planning;
   FollowerConfig follower;
 };

@@ -4,8 +4,12 @@
 // person's push, replanning when the map changes across the corridor, when the corridor becomes
 // invalid, when the base leaves it or nears its end, or when the push turns away from it.
 //
-// Threads: request() and latest() are the control step's side: noexcept, lock-free and
-// allocation-free, never waiting for the worker (one step thread calls both). configure(),
+// Live obstacles (laser hits the map lacks: a chair, a person standing) come from the step too,
+// as fixed-capacity snapshots the worker lays over the map; it replans when they change across
+// the corridor's tube, like a map change.
+//
+// Threads: request(), set_live_obstacles() and latest() are the control step's side: noexcept,
+// lock-free and allocation-free, never waiting for the worker (one step thread calls all three). configure(),
 // set_map(), set_route(), start() and stop() are setup-side calls from other threads.
 #include <atomic>
 #include <cstdint>
@@ -13,6 +17,7 @@
 #include <vector>
 
 #include "walkmate/clearance/distance_field.hpp"
+#include "walkmate/clearance/live_obstacles.hpp"
 #include "walkmate/core/geometry.hpp"
 #include "walkmate/core/status.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
@@ -35,6 +40,8 @@ struct PlannerStats {
   std::uint64_t map_replans = 0;   ///< replans triggered by a map change across the corridor
   std::uint64_t invalid_replans = 0;///< replans because the corridor became invalid
   std::uint64_t intent_replans = 0;///< replans because the push turned away
+  std::uint64_t live_updates = 0;  ///< live-obstacle snapshots the worker took
+  std::uint64_t live_replans = 0;  ///< replans triggered by live obstacles across the corridor
   double last_planning_time = 0.0; ///< s
 };
 
@@ -55,12 +62,25 @@ class CorridorPlanner {
   /// The therapist's walking course (map frame); empty = follow the person's push.
   void set_route(std::vector<Pose2> route);
 
+  /// Prepares the map given before it (its per-map masks: up to a few hundred ms on a big map)
+  /// on the calling thread, so the first request is served without that delay, then starts the
+  /// worker.
   void start();
   void stop();
+  /// Simulation and tests only: the worker's job without its thread, so that a simulated run
+  /// does not depend on how fast the wall clock runs against simulated time. start_inline()
+  /// prepares the map like start(); plan_now() serves the newest request on the calling thread
+  /// (it blocks for the planning time and allocates: never call it from the robot's step).
+  void start_inline();
+  void plan_now();
   bool running() const noexcept { return running_.load(); }
 
   /// Step side: the newest base pose and push. Lock-free; never waits.
   void request(const PlanRequest& r) noexcept;
+  /// Step side: the live obstacles after the cycle's window update. Passed on when they differ
+  /// from the last ones passed and planning.live_period has elapsed since (a first sighting at
+  /// once). Lock-free; never waits; allocation-free (the copy it compares with is preallocated).
+  void set_live_obstacles(const LiveObstacles& obstacles) noexcept;
   /// Step side: copies the newest corridor; false when there is none (no path, goal invalid,
   /// route finished, nothing planned yet). Lock-free; never waits; allocation-free.
   bool latest(Corridor& out) const noexcept;
@@ -73,6 +93,7 @@ class CorridorPlanner {
   std::size_t route_index() const noexcept { return route_index_.load(); }
 
  private:
+  void prepare_first_map();
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::atomic<bool> running_{false};

@@ -33,6 +33,16 @@ class GridSearch {
   /// Classifies every cell of `grid` (the geometry the field was built from). Allocates.
   GridSearch(const OccupancyGrid& grid, const DistanceField& field, double required_distance);
 
+  /// Live obstacles on top of the prior: first restores the cells the previous call changed,
+  /// then gives every cell whose centre lies in the map-frame box [lo, hi] the distance
+  /// min(prior, live.distance(centre)) and re-classifies it. The caller's box must hold every
+  /// point closer than the required distance to a live obstacle, and `live` must be valid
+  /// there. live == nullptr only restores. Connected components stay the prior's: live
+  /// obstacles only remove cells, so different components still mean unreachable, and a
+  /// search across a live blockage fails by exhausting the component. Allocates (worker side).
+  void set_live(const DistanceField* live, Vec2 lo, Vec2 hi);
+  double required_distance() const noexcept { return required_; }
+
   bool traversable(int col, int row) const noexcept {
     return col >= 0 && row >= 0 && col < width_ && row < height_ && mask_[index(col, row)] != 0;
   }
@@ -63,6 +73,13 @@ class GridSearch {
   std::vector<float> distance_;      // field distance at each cell centre (m)
   std::vector<int> components_;      // per cell, -1 = not traversable
   std::size_t traversable_count_ = 0;
+  double required_ = 0.0;
+  struct Patched {
+    std::size_t index;
+    std::uint8_t mask;
+    float distance;
+  };
+  std::vector<Patched> patched_;     // prior values of the cells set_live() changed
   mutable std::vector<double> g_;             // scratch: cost-to-come, valid where stamp_ matches
   mutable std::vector<std::int32_t> parent_;  // scratch
   mutable std::vector<std::uint32_t> stamp_;  // scratch: query number that last touched a cell

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "walkmate/clearance/distance_field.hpp"
+#include "walkmate/clearance/live_obstacles.hpp"
 #include "walkmate/core/geometry.hpp"
 #include "walkmate/core/status.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
@@ -50,7 +51,19 @@ class PathPlanner {
   /// shared, immutable snapshots: a changed map comes as a new pair.
   void set_map(std::shared_ptr<const OccupancyGrid> grid, std::shared_ptr<const DistanceField> field);
 
+  /// Live obstacles on top of the map (laser hits the map does not hold), replacing the previous
+  /// snapshot; an empty one drops them. Builds a small overlay around the points and patches the
+  /// grid searches' cells there (about a millisecond for a 6 x 6 m window; allocates). They stay
+  /// across set_map() until replaced.
+  void set_live_obstacles(const LiveObstacles& obstacles);
+
   PlannedPath plan(const Pose2& start, const Pose2& goal);
+
+  /// Distance from p to the nearest obstacle of the map or the live snapshot (a lower bound, m):
+  /// what validity, goal selection and the corridor's free radii read.
+  double distance(Vec2 p) const noexcept;
+  /// Cell size of the map's field (m).
+  double resolution() const noexcept;
 
   /// Whether the footprint keeps the margin at a pose / along the straight motions of a path.
   bool valid(const Pose2& pose) const noexcept;

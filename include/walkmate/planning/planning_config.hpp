@@ -83,6 +83,16 @@ struct PlanningConfig {
   double slow_down_distance = 1.0;
   /// Worker thread's wake-up period when no request arrives (s).
   double worker_period = 0.02;
+  /// Live obstacles (laser hits the map lacks) reach the worker at most this often (s): each new
+  /// snapshot rebuilds the live overlay and may replan, and hits change every laser frame. A
+  /// first sighting (none sent before) goes at once.
+  double live_period = 0.25;
+  /// Live hits within this distance of a map obstacle are taken for the map's own walls seen off
+  /// by localisation error or drawn thinner (m); a chair or a person is rarely that close to one.
+  double live_prior_gap = 0.15;
+  /// A live change replaces a corridor that is still valid only by a path at least this much
+  /// shorter than what is left of it (m): laser hits flicker, the route should not.
+  double live_replan_gain = 0.5;
 };
 
 /// Empty when valid; else "planning.<key> = <value>: <rule>".

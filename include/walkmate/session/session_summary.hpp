@@ -24,8 +24,8 @@ const char* to_string(TakeoverReason r) noexcept;
 struct TakeoverEpisode {
   double start_s = 0.0;
   double duration_s = 0.0;
-  Vec2 position;                 ///< where it started (map)
-  double min_compliance = 1.0;   ///< lowest R_c during the episode
+  Vec2 position;                ///< where it started (map)
+  double min_compliance = 1.0;  ///< lowest R_c during the episode
   TakeoverReason reason = TakeoverReason::low_compliance;
 };
 
@@ -37,38 +37,38 @@ struct StopEpisode {
 
 /// Time and entries of one status (or one safety-stop reason).
 struct StatusTime {
-  std::string name;     ///< to_string(Status)
+  std::string name;  ///< to_string(Status)
   int code = 0;
   double seconds = 0.0;
-  int episodes = 0;     ///< entries into this status
+  int episodes = 0;  ///< entries into this status (a return within merge_gap_s is the same one)
 };
 
 struct SessionSummary {
   // --- walking --------------------------------------------------------------------------------
-  double session_time_s = 0.0;   ///< first to last cycle, recording pauses excluded
-  double walking_time_s = 0.0;   ///< time with measured speed above moving_speed_mps
-  double distance_m = 0.0;       ///< odometry speed integrated over the session
+  double session_time_s = 0.0;          ///< first to last cycle, recording pauses excluded
+  double walking_time_s = 0.0;          ///< time with measured speed above moving_speed_mps
+  double distance_m = 0.0;              ///< odometry speed integrated over the walking time
   double mean_walking_speed_mps = 0.0;  ///< distance / walking time
   double max_speed_mps = 0.0;
-  int stops = 0;                 ///< moving -> still episodes of at least min_stop_s
-  double stopped_time_s = 0.0;   ///< total duration of those stops
+  int stops = 0;                ///< moving -> still episodes of at least min_stop_s
+  double stopped_time_s = 0.0;  ///< total duration of those stops
   double mean_stop_s = 0.0;
   double longest_stop_s = 0.0;
 
   // --- pushes ---------------------------------------------------------------------------------
-  int pushes = 0;                ///< push episodes
+  int pushes = 0;  ///< push episodes
   double pushing_time_s = 0.0;
-  double mean_push_s = 0.0;      ///< mean episode duration
-  double mean_push_force_n = 0.0;///< time-weighted over the pushing time
-  double push_force_std_n = 0.0; ///< time-weighted standard deviation (the spread)
+  double mean_push_s = 0.0;        ///< mean episode duration
+  double mean_push_force_n = 0.0;  ///< time-weighted over the pushing time
+  double push_force_std_n = 0.0;   ///< time-weighted standard deviation (the spread)
   double max_push_force_n = 0.0;
-  double push_force_p50_n = 0.0; ///< median and 90th percentile (1 N bins, time-weighted)
+  double push_force_p50_n = 0.0;  ///< median and 90th percentile (1 N bins, time-weighted)
   double push_force_p90_n = 0.0;
 
   // --- takeovers ------------------------------------------------------------------------------
   int takeovers = 0;
   double takeover_time_s = 0.0;
-  double mean_compliance = 1.0;  ///< time-weighted R_c over the session
+  double mean_compliance = 1.0;                    ///< time-weighted R_c over the session
   std::vector<TakeoverEpisode> takeover_episodes;  ///< the first episode_capacity
   std::vector<StopEpisode> stop_episodes;          ///< the first episode_capacity
 
@@ -78,26 +78,26 @@ struct SessionSummary {
   std::vector<StatusTime> fault_stops;   ///< other negative statuses seen (inputs, perception...)
   int thermal_stops = 0;                 ///< thermal_stop episodes
   double thermal_stop_s = 0.0;
-  int thermal_limited = 0;               ///< status limited episodes (thermal or speed guard)
+  int thermal_limited = 0;  ///< status limited episodes (thermal or speed guard)
   double thermal_limited_s = 0.0;
-  int thermal_warnings = 0;              ///< intent thermal warning episodes (when given)
+  int thermal_warnings = 0;  ///< intent thermal warning episodes (when given)
   double thermal_warning_s = 0.0;
-  double ask_less_load_s = 0.0;          ///< intent asked the person to lean less (when given)
+  double ask_less_load_s = 0.0;  ///< intent asked the person to lean less (when given)
   bool knee_temperature_known = false;
-  double max_knee_temperature_c = 0.0;   ///< hottest leg joint (deg C)
+  double max_knee_temperature_c = 0.0;  ///< hottest leg joint (deg C)
   double max_knee_temperature_t_s = 0.0;
 
   // --- clearance ------------------------------------------------------------------------------
   bool clearance_known = false;
-  double min_clearance_m = 0.0;          ///< the controller's footprint clearance d
+  double min_clearance_m = 0.0;  ///< the controller's footprint clearance d
   double min_clearance_t_s = 0.0;
   Vec2 min_clearance_position;
 
   std::vector<PathPoint> path;
-  double path_spacing_m = 0.0;           ///< the spacing in use at the end (doubles when full)
+  double path_spacing_m = 0.0;  ///< the spacing in use at the end (doubles when full)
   std::size_t cycles = 0;
-  std::size_t pauses = 0;                ///< cycle gaps longer than max_gap_s
-  std::size_t dropped_episodes = 0;      ///< episodes counted but whose places were not kept
+  std::size_t pauses = 0;            ///< cycle gaps longer than max_gap_s
+  std::size_t dropped_episodes = 0;  ///< episodes counted but whose places were not kept
 };
 
 }  // namespace walkmate::session

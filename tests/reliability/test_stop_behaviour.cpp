@@ -1,0 +1,183 @@
+// Stop behaviour after Nav2's collision-monitor bag test, with stricter gates, measured on the
+// shared controller's RunLog in the full simulator (the robot senses the person only through its
+// lasers and sonars; the person is not in its map):
+//   - a person stepping into the path: the decelerating stop starts within 0.3 s;
+//   - the stop holds (no creeping toward the person) while the person stands there;
+//   - the robot moves again within 0.6 s once the person has left the path;
+//   - on clear corridors, false stops (the person pushes, the robot stands) stay under 2 %.
+// "In the path": the person's disc overlaps the lane the footprint sweeps straight ahead.
+// Standstill from walking speed takes at least v / max_accel (0.8 s from 0.25 m/s at the
+// trial's 0.3 m/s^2): the stop starts within the gate and then ramps at the limit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include "reliability/run_helpers.hpp"
+#include "walkmate/sim/polygon.hpp"
+
+using namespace walkmate;
+using namespace walkmate::reliability;
+
+namespace {
+
+constexpr double kStopGate_s = 0.3;
+constexpr double kResumeGate_s = 0.6;
+constexpr double kFalseStopGate = 0.02;
+constexpr double kStill_mps = 0.01;   // commanded planar speed that counts as standing
+constexpr double kMoving_mps = 0.02;  // ... and as moving again
+
+// The spec's moving obstacle: piecewise linear in time, holding at the ends.
+Vec2 moving_position(const ObstacleSpec& o, double t) {
+  const auto& w = o.waypoints;
+  if (t <= w.front().t) return {w.front().x, w.front().y};
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    if (t <= w[i].t) {
+      const double s = (t - w[i - 1].t) / std::max(1e-9, w[i].t - w[i - 1].t);
+      return {w[i - 1].x + s * (w[i].x - w[i - 1].x), w[i - 1].y + s * (w[i].y - w[i - 1].y)};
+    }
+  }
+  return {w.back().x, w.back().y};
+}
+
+struct StopFigures {
+  double t_in = -1;          ///< the person's disc first overlaps the lane ahead
+  double t_stop_start = -1;  ///< the command starts falling monotonically to standstill
+  double t_half = -1;        ///< the command first falls below half its speed at t_in
+  double t_still = -1;       ///< standstill commanded (<= kStill_mps), -1: never
+  double t_clear = -1;       ///< the person's disc leaves the lane
+  double t_resume = -1;      ///< after t_clear: commanded speed above kMoving_mps (from standstill)
+  double t_walking = -1;     ///< after t_clear: back above half the speed at t_in
+  double speed_at_in = 0, gap_at_in = 0;
+  double min_gap = 1e9;             ///< footprint to the person's disc while it is in the path
+  double hold_max_speed = 0;        ///< largest command from 1.5 s after t_in until t_clear
+  double crept_m = 0;               ///< forward travel from 1.5 s after t_in until t_clear
+};
+
+StopFigures measure(const ProbedRun& r) {
+  const ObstacleSpec& person = r.scenario.obstacles.front();
+  double half_width = 0.0;
+  for (const Vec2& v : r.config.footprint) half_width = std::max(half_width, std::fabs(v.y));
+  const auto in_path = [&](const sim::StepRecord& s) {
+    const Vec2 p = s.pose.inverse_transform(moving_position(person, s.t));
+    return p.x > 0.0 && std::fabs(p.y) < half_width + person.radius;
+  };
+  const auto gap = [&](const sim::StepRecord& s) {
+    sim::Polygon fp;
+    sim::transform_polygon(r.config.footprint, s.pose, fp);
+    return sim::point_polygon_distance(fp, moving_position(person, s.t)) - person.radius;
+  };
+  const auto speed = [](const sim::StepRecord& s) { return planar_speed(s.command); };
+  StopFigures f;
+  const auto& st = r.log.steps;
+  std::size_t k = 0;
+  while (k < st.size() && !in_path(st[k])) ++k;
+  if (k == st.size()) return f;
+  f.t_in = st[k].t;
+  f.speed_at_in = speed(st[k]);
+  f.gap_at_in = gap(st[k]);
+  std::size_t c = k;
+  Vec2 hold_from{};
+  bool holding = false;
+  for (; c < st.size() && in_path(st[c]); ++c) {
+    f.min_gap = std::min(f.min_gap, gap(st[c]));
+    if (f.t_half < 0 && speed(st[c]) < 0.5 * f.speed_at_in) f.t_half = st[c].t;
+    if (f.t_still < 0 && speed(st[c]) <= kStill_mps) {
+      f.t_still = st[c].t;
+      // (clamped at the step-in: a robot already slowing for the person stops at once)
+      std::size_t s = c;
+      while (s > k && speed(st[s - 1]) > speed(st[s]) + 1e-12) --s;
+      f.t_stop_start = st[s].t;
+    }
+    if (st[c].t >= f.t_in + 1.5) {
+      if (!holding) hold_from = st[c].pose.position();
+      holding = true;
+      f.hold_max_speed = std::max(f.hold_max_speed, speed(st[c]));
+    }
+  }
+  if (holding && c > 0) f.crept_m = dot(st[c - 1].pose.position() - hold_from, Vec2{std::cos(st[c - 1].pose.yaw), std::sin(st[c - 1].pose.yaw)});
+  if (c == st.size()) return f;
+  f.t_clear = st[c].t;
+  for (std::size_t j = c; j < st.size(); ++j) {
+    if (f.t_resume < 0 && speed(st[j]) > kMoving_mps) f.t_resume = st[j].t;
+    if (speed(st[j]) > 0.5 * f.speed_at_in) {
+      f.t_walking = st[j].t;
+      break;
+    }
+  }
+  return f;
+}
+
+// Cycles where the person wants to walk and pushes, but the robot is commanded to stand.
+double false_stop_fraction(const ProbedRun& r, int* stops, int* wanting) {
+  *stops = *wanting = 0;
+  for (const sim::StepRecord& s : r.log.steps) {
+    if (s.t < r.config.person_start_s || norm(s.wanted_velocity) <= r.config.wants_to_move_mps) continue;
+    ++*wanting;
+    if (planar_speed(s.command) <= kStill_mps) ++*stops;
+  }
+  return *wanting > 0 ? static_cast<double>(*stops) / *wanting : 1.0;
+}
+
+const auto real_time_start = [](ProbeController& p) { p.pace_until_planner_ready(0.02, 20.0); };
+
+}  // namespace
+
+// Issue 10's stop gate (stop starts <= 0.3 s, holds, resumes <= 0.6 s). It fails today: the
+// blend has no stop zone ahead of the footprint, only the 0.10 m stop distance and the
+// direction rule toward the single nearest point, so in a 1.85 m corridor the robot crawls
+// on instead of stopping (see the issue's note). Disabled, not deleted: run it with
+// --gtest_also_run_disabled_tests to measure progress.
+TEST(StopBehaviour, DISABLED_PersonSteppingInStopsHoldsAndResumes) {
+  const ProbedRun r = run_probed(suite_scenario("stop_person_steps_in"), "blend", real_time_start);
+  const StopFigures f = measure(r);
+  if (std::getenv("WALKMATE_RELIABILITY_TRACE") != nullptr) {
+    // For diagnosis: every fifth cycle from 5 s before the step-in to 10 s after it.
+    for (const sim::StepRecord& s : r.log.steps) {
+      if (s.t < f.t_in - 5.0 || s.t > f.t_in + 10.0 || std::lround(s.t / 0.02) % 5 != 0) continue;
+      const Vec2 p = moving_position(r.scenario.obstacles.front(), s.t);
+      std::cout << "  t " << s.t << " x " << s.pose.x << " y " << s.pose.y << " cmd " << planar_speed(s.command)
+                << " w " << s.command.omega << " status " << to_string(s.status) << " Rc " << s.compliance
+                << " d_est " << s.clearance_estimate << " d_true " << s.clearance << " person " << p.x << "," << p.y
+                << " push " << norm(s.push_force) << " constraint "
+                << to_string(r.probe->records()[static_cast<std::size_t>(&s - r.log.steps.data())].active_constraint)
+                << " corridor " << r.probe->records()[static_cast<std::size_t>(&s - r.log.steps.data())].corridor_valid
+                << "\n";
+    }
+  }
+  std::cout << "stop_person_steps_in: in path t = " << f.t_in << " s (command " << f.speed_at_in << " m/s, gap "
+            << f.gap_at_in << " m); below half speed +" << f.t_half - f.t_in << " s; stop ramp starts +"
+            << f.t_stop_start - f.t_in << " s; standstill +" << f.t_still - f.t_in << " s (t = " << f.t_still
+            << "; -1: never); while standing there: max command " << f.hold_max_speed << " m/s, crept "
+            << f.crept_m << " m, min gap " << f.min_gap << " m; path clear t = " << f.t_clear
+            << " s; moving again +" << f.t_resume - f.t_clear << " s; back above half speed +"
+            << f.t_walking - f.t_clear << " s; collisions " << r.log.collisions << "\n";
+  ASSERT_GE(f.t_in, 0.0) << "the person never stepped into the path";
+  EXPECT_GT(f.speed_at_in, 0.1) << "the robot should be walking when the person steps in";
+  EXPECT_GT(f.gap_at_in, 0.3) << "the person should step in ahead of the robot, not onto it";
+  EXPECT_EQ(r.log.collisions, 0);
+  ASSERT_GE(f.t_still, 0.0) << "the robot never stopped";
+  EXPECT_LE(f.t_stop_start - f.t_in, kStopGate_s + 1e-9) << "the stop must start within the gate";
+  const double min_ramp = f.speed_at_in / r.scenario.limits.max_accel;
+  EXPECT_LE(f.t_still - f.t_in, kStopGate_s + min_ramp + 0.05) << "after the gate, the ramp at the limit";
+  EXPECT_LE(f.hold_max_speed, kStill_mps) << "the stop must hold while the person stands in the path";
+  EXPECT_GT(f.min_gap, 0.0);
+  ASSERT_GE(f.t_clear, 0.0) << "the person never left the path";
+  ASSERT_GE(f.t_resume, 0.0) << "the robot never moved on";
+  EXPECT_LE(f.t_resume - f.t_clear, kResumeGate_s + 1e-9) << "the robot must resume within the gate";
+  EXPECT_LE(f.crept_m, 0.02) << "no creeping toward a person who stands in the path";
+}
+
+TEST(StopBehaviour, FalseStopsOnClearCorridorsStayUnderTwoPercent) {
+  for (const char* name : {"care_home_corridor_straight", "care_home_corner"}) {
+    const ProbedRun r = run_probed(suite_scenario(name), "blend", real_time_start);
+    int stops = 0, wanting = 0;
+    const double fraction = false_stop_fraction(r, &stops, &wanting);
+    std::cout << name << ": false stops " << stops << " of " << wanting << " cycles the person wants to walk ("
+              << 100.0 * fraction << " %), success " << r.metrics.success << ", time " << r.metrics.time_s << " s\n";
+    EXPECT_LT(fraction, kFalseStopGate) << name;
+    EXPECT_EQ(r.log.collisions, 0) << name;
+  }
+}
