@@ -84,6 +84,16 @@ const std::vector<Entry>& registry() {
          c->configure(blend_config(s), std::make_shared<const OccupancyGrid>(s.prior_map));
          return std::unique_ptr<Controller>(std::move(c));
        }},
+      {"blend_threaded",
+       // The robot's configuration: the planner on its own thread, the step never blocks nor
+       // allocates. Runs differ with the machine's load (the simulation outpaces the wall clock).
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.inline_planning = false;
+         auto c = std::make_unique<SharedController>();
+         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
       {"non_assisted",
        [](const ControllerSetup& s) {
          auto c = std::make_unique<NonAssistedController>();

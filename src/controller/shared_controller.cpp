@@ -22,6 +22,10 @@ const char* to_string(ControlMode m) noexcept {
   return "?";
 }
 
+namespace {
+constexpr double kTurnHorizonS = 0.5;  // how far ahead a turn's sweep is checked (s)
+}  // namespace
+
 BlendConfig shared_blend_defaults() {
   BlendConfig b;
   b.lateral_correction_mps = 0.05;
@@ -204,7 +208,9 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     }
     mode_status = m.follower.step(in.now, map_T_base, in.sensors, in.person, u_h);
     pace = u_h.speed();
-    wants_motion = mode_status == Status::ok;
+    // Waiting and searching are normal follow states with their own motion (slowing down,
+    // turning to look, looking behind at the start): only a fault holds the base still.
+    wants_motion = is_ok(mode_status);
   } else {
     det.intent = m.intent.update(in.now, in.joints.value, in.sensors.contacts.value);
     const intent::IntentOutput& io = det.intent;
@@ -283,6 +289,18 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     if (!is_ok(bs) || bs == Status::limited) status = bs;
   }
   if (status == Status::ok && is_ok(safety_status) && safety_status != Status::ok) status = safety_status;
+
+  // Turning is not in the blend's constraints (its problem separates v and omega) and Pepper's
+  // shell is not round: a turn in place can swing a corner into a wall. Predict the pose half a
+  // second ahead; if the turn would bring the shell inside the stop distance (and closer than
+  // now), drop the turn and keep the translation, which the blend has already made safe.
+  if (pose_ok && proposed.omega != 0.0 && m.config.mode != ControlMode::non_assisted) {
+    const ClearanceResult ahead = m.clearance.clearance(integrate(map_T_base, proposed, kTurnHorizonS));
+    if (!ahead.beyond_range && ahead.distance < m.config.planner.control.stop_distance_m && ahead.distance < d) {
+      proposed.omega = 0.0;
+      out.active_constraint = ActiveConstraint::clearance;
+    }
+  }
 
   // 6. The safety layer has the last word: stop distance, decelerating stops, limits.
   Twist2 command;

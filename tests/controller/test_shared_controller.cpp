@@ -121,3 +121,4 @@ TEST(SharedController, NonAssistedLoopFollowsThePushIntoTheWall) {
   for (int i = 0; i < 1500; ++i) loop.step(forward_push(20.0));
   EXPECT_GT(loop.pose.x, 1.82) << "the non-assisted loop ignores obstacles (the benchmark's baseline)";
 }
+
