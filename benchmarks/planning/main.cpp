@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
@@ -174,6 +175,8 @@ int main(int argc, char** argv) {
                 100.0 * static_cast<double>(within) / static_cast<double>(std::max<std::size_t>(1, ok)), min_clearance,
                 pass ? "PASS" : "FAIL");
     if (!log_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(log_dir, ec);  // a missing folder is made, as for --out
       const double dur = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_map).count();
       if (!bench::write_ompl_log(log_dir + "/planning_" + name + ".log", name, budget, seed, {runs}, dur))
         std::fprintf(stderr, "cannot write %s/planning_%s.log\n", log_dir.c_str(), name.c_str());
