@@ -2,6 +2,8 @@
 // window is open, over thousands of steps with pushes, obstacles, faults and recoveries.
 #include <gtest/gtest.h>
 
+#include "support/sanitizer.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -15,6 +17,7 @@ std::atomic<long> g_allocations{0};
 thread_local bool t_counting = false;
 }  // namespace
 
+#if !WALKMATE_TEST_UNDER_SANITIZER  // the sanitizer owns the allocator (support/sanitizer.hpp)
 void* operator new(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed) || t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -22,11 +25,13 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 using walkmate::testing::forward_push;
 using walkmate::testing::Loop;
 
 TEST(StepAllocations, TheStepNeverAllocates) {
+  if (WALKMATE_TEST_UNDER_SANITIZER) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   Loop loop(Loop::defaults(), walkmate::testing::corridor_grid(3.0));
   for (int i = 0; i < 50; ++i) loop.step(forward_push(15.0));  // warm up
   g_allocations = 0;
@@ -43,6 +48,7 @@ TEST(StepAllocations, TheStepNeverAllocates) {
 // the live-obstacle snapshot and hands it to the planner (decimated): still nothing allocated on
 // the step's thread while the worker replans around it.
 TEST(StepAllocations, LiveObstaclesToThePlannerAllocateNothingOnTheStep) {
+  if (WALKMATE_TEST_UNDER_SANITIZER) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   Loop loop(Loop::defaults(), walkmate::testing::corridor_grid());
   walkmate::SharedControllerConfig c = Loop::defaults();
   c.use_planner = true;

@@ -3,6 +3,8 @@
 // Counted with a replaced global operator new in this test binary.
 #include <gtest/gtest.h>
 
+#include "support/sanitizer.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <limits>
@@ -16,6 +18,7 @@ std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 
+#if !WALKMATE_TEST_UNDER_SANITIZER  // the sanitizer owns the allocator (support/sanitizer.hpp)
 void* operator new(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -27,6 +30,7 @@ void operator delete(void* p) noexcept {
 void operator delete(void* p, std::size_t) noexcept {
   std::free(p);
 }
+#endif
 
 using namespace walkmate;
 using namespace walkmate::session;
@@ -59,6 +63,7 @@ class PatternController final : public Controller {
 }  // namespace
 
 TEST(SessionRealtime, RecordNeverAllocates) {
+  if (WALKMATE_TEST_UNDER_SANITIZER) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   SessionConfig c;
   c.path_capacity = 64;    // small, so the path thins itself many times
   c.episode_capacity = 8;  // small, so episodes overflow
