@@ -89,6 +89,29 @@ TEST(IntentAccuracy, NoFalsePushAtRest) {
   std::printf("rest: largest force estimate %.2f N over 60 s\n", worst);
 }
 
+TEST(IntentAccuracy, AtMostOneFalseStartIn10MinutesOfATremorAtRest) {
+  // A tremor patient resting a hand on the robot without meaning to walk, for 10 minutes: a
+  // 4-6 Hz oscillation of +-1.5 N on a slowly wandering 0.4-1.2 N resting load. The assisted
+  // loop must not start more than once (issue 6's gate). Known limit: a resting load above the
+  // adaptive threshold's floor (1.5 N) is read as a push; 1-1.8 N with a +-4.5 N tremor gave
+  // 35 starts in 10 minutes.
+  Harness h({}, {}, 11);
+  int starts = 0;
+  bool was_pushing = false;
+  const double kPi2 = 2.0 * 3.14159265358979323846;
+  for (int k = 0; k < 50 * 600; ++k) {
+    const double t = k * 0.02;
+    const double hz = 5.0 + std::sin(kPi2 * t / 37.0);  // drifts over 4-6 Hz
+    const double tremor = 1.5 * std::sin(kPi2 * hz * t);
+    const double lean = 0.8 + 0.4 * std::sin(kPi2 * t / 23.0);  // a resting hand, not a push
+    const IntentOutput& o = h.step(h.push(Vec2{lean + tremor, 0.3 * tremor}));
+    if (o.pushing && !was_pushing) ++starts;
+    was_pushing = o.pushing;
+  }
+  EXPECT_LE(starts, 1);
+  std::printf("tremor at rest: %d false start(s) in 10 minutes\n", starts);
+}
+
 TEST(IntentAccuracy, TremorIsRejected) {
   for (double hz : {4.0, 5.0, 6.0}) {
     PatientProfile p;
