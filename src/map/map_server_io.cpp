@@ -124,7 +124,13 @@ OccupancyGrid load_map_server(const std::string& yaml_path, MapServerMetadata* m
   fs::path img(image);
   if (img.is_relative()) img = fs::path(yaml_path).parent_path() / img;
   meta.image_path = img.string();
-  if (!fs::exists(img)) f.fail("image", image, "the image file " + meta.image_path + " does not exist");
+  // The error_code overload: a name the file system refuses (too long, bad bytes) is a bad
+  // value of this key, not an exception that escapes the loader.
+  std::error_code exists_error;
+  if (!fs::exists(img, exists_error)) {
+    f.fail("image", image, "the image file " + meta.image_path + " does not exist" +
+                               (exists_error ? " (" + exists_error.message() + ")" : std::string()));
+  }
   const Raster r = read_pgm(meta.image_path);
 
   OccupancyGrid grid(r.width, r.height, resolution, Pose2{origin[0], origin[1], origin[2]});

@@ -250,7 +250,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& path) {
 
 Scenario load_scenario(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "", fs::exists(path) ? "cannot read the scenario file" : "no such scenario file");
+  std::error_code ec;
+  if (!in) throw InputError(path, "", "", fs::exists(path, ec) ? "cannot read the scenario file" : "no such scenario file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return parse_scenario(text, path);
 }
@@ -279,7 +280,8 @@ std::vector<std::string> validate_scenario(const std::string& path) {
     return problems;
   }
   try {
-    if (!fs::exists(s.map_path)) {
+    std::error_code map_ec;
+    if (!fs::exists(s.map_path, map_ec)) {
       throw InputError(path, "map", s.map, "the map file " + s.map_path + " does not exist");
     }
     const std::string ext = fs::path(s.map_path).extension().string();
@@ -319,7 +321,8 @@ std::vector<std::string> validate_scenario(const std::string& path) {
       }
     }
     if (s.crowd) {
-      if (!fs::exists(s.crowd->path)) {
+      std::error_code crowd_ec;
+      if (!fs::exists(s.crowd->path, crowd_ec)) {
         throw InputError(path, "crowd.file", s.crowd->file, "the pedestrian file " + s.crowd->path + " does not exist");
       }
       (void)load_crowd(s);  // reads the file, checks the excluded ids and that somebody is left

@@ -40,5 +40,22 @@ TEST(MapServerRegression, HeaderClaimingGigabytesIsTruncatedNotAllocated) {
   }
 }
 
+// An `image:` name of a few hundred bytes made std::filesystem::exists throw (the file system
+// refuses the name) out of load_map_server: std::terminate in the fuzzer, an uncaught
+// filesystem_error for a caller. Now it is an InputError naming the key.
+TEST(MapServerRegression, ImageNameTheFileSystemRefusesIsAnInputError) {
+  const std::string bytes = regressions::read_bytes(regressions::data_path("map_server", "image_name_too_long.bin"));
+  const auto dir = regressions::scratch_dir("image_name_too_long");
+  const std::string separator = "\n%%PGM%%\n";
+  const auto cut = bytes.find(separator);
+  regressions::write_bytes(dir / "map.yaml", bytes.substr(0, cut));
+  try {
+    (void)load_map_server((dir / "map.yaml").string());
+    FAIL() << "a map whose image name the file system refuses loaded";
+  } catch (const InputError& e) {
+    EXPECT_FALSE(std::string(e.what()).empty());
+  }
+}
+
 }  // namespace
 }  // namespace walkmate
