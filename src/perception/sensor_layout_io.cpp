@@ -14,40 +14,45 @@ Pose2 read_pose(const yaml::Fields& f) {
   return pose;
 }
 
-LaserSpec read_laser(const yaml::Fields& f) {
-  LaserSpec s;
+// Every sensor has a name, a pose on the base and a height; the ranging ones (lasers, sonars)
+// also share their range, rate and noise fields. Read in this order, so messages stay stable.
+template <class Spec>
+void read_placement(const yaml::Fields& f, Spec& s) {
   s.name = f.text("name");
   s.base_T_sensor = read_pose(f);
   s.height_m = f.number_in("height", s.height_m, -1.0, 3.0);
-  s.beam_count = static_cast<int>(f.integer_in("beam_count", s.beam_count, 1, kMaxBeamsPerLaser));
-  s.fov_rad = f.number_in("fov", s.fov_rad, 1e-6, 2.0 * kPi);
+}
+
+template <class Spec>
+void read_ranging(const yaml::Fields& f, Spec& s) {
   s.range_min_m = f.number_in("range_min", s.range_min_m, 0.0, 30.0);
   s.range_max_m = f.number_in("range_max", s.range_max_m, 1e-6, 30.0);
   s.rate_hz = f.number_in("rate_hz", s.rate_hz, 1e-6, 1000.0);
   s.noise_std_m = f.number_in("noise_std", s.noise_std_m, 0.0, 1.0);
+}
+
+LaserSpec read_laser(const yaml::Fields& f) {
+  LaserSpec s;
+  read_placement(f, s);
+  s.beam_count = static_cast<int>(f.integer_in("beam_count", s.beam_count, 1, kMaxBeamsPerLaser));
+  s.fov_rad = f.number_in("fov", s.fov_rad, 1e-6, 2.0 * kPi);
+  read_ranging(f, s);
   f.finish();
   return s;
 }
 
 SonarSpec read_sonar(const yaml::Fields& f) {
   SonarSpec s;
-  s.name = f.text("name");
-  s.base_T_sensor = read_pose(f);
-  s.height_m = f.number_in("height", s.height_m, -1.0, 3.0);
+  read_placement(f, s);
   s.cone_rad = f.number_in("cone", s.cone_rad, 1e-6, kPi);
-  s.range_min_m = f.number_in("range_min", s.range_min_m, 0.0, 30.0);
-  s.range_max_m = f.number_in("range_max", s.range_max_m, 1e-6, 30.0);
-  s.rate_hz = f.number_in("rate_hz", s.rate_hz, 1e-6, 1000.0);
-  s.noise_std_m = f.number_in("noise_std", s.noise_std_m, 0.0, 1.0);
+  read_ranging(f, s);
   f.finish();
   return s;
 }
 
 InfraredSpec read_infrared(const yaml::Fields& f) {
   InfraredSpec s;
-  s.name = f.text("name");
-  s.base_T_sensor = read_pose(f);
-  s.height_m = f.number_in("height", s.height_m, -1.0, 3.0);
+  read_placement(f, s);
   s.range_m = f.number_in("range", s.range_m, 1e-6, 5.0);
   f.finish();
   return s;
@@ -55,9 +60,7 @@ InfraredSpec read_infrared(const yaml::Fields& f) {
 
 BumperSpec read_bumper(const yaml::Fields& f) {
   BumperSpec s;
-  s.name = f.text("name");
-  s.base_T_sensor = read_pose(f);
-  s.height_m = f.number_in("height", s.height_m, -1.0, 3.0);
+  read_placement(f, s);
   f.finish();
   return s;
 }
