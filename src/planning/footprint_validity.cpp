@@ -65,6 +65,16 @@ bool FootprintValidity::polygon_clear(const Pose2& map_T_base) const noexcept {
   return true;
 }
 
+double FootprintValidity::slack(const Pose2& map_T_base) const noexcept {
+  const double d = distance(map_T_base.position());
+  if (d >= circumscribed_ + margin_) return d - circumscribed_ - margin_;
+  if (d < inscribed_ + margin_) return -1.0;
+  if (exact_ == nullptr) return polygon_clear(map_T_base) ? std::max(0.0, footprint_clearance(map_T_base) - margin_) : -1.0;
+  // valid() in the band is exactly "prior and live footprint clearance >= margin".
+  const double c = footprint_clearance(map_T_base) - margin_;
+  return c >= 0.0 ? c : -1.0;
+}
+
 double FootprintValidity::footprint_clearance(const Pose2& map_T_base) const noexcept {
   if (exact_ != nullptr) {
     const double prior = exact_->clearance(map_T_base).distance;

@@ -41,6 +41,10 @@ class FootprintValidity {
   /// Footprint clearance at a pose: exact (FootprintClearance) when given, else the smallest
   /// field distance along the footprint boundary (a lower bound, exact up to the field's error).
   double footprint_clearance(const Pose2& map_T_base) const noexcept;
+  /// Clearance beyond the margin at a pose (>= 0), or a negative value when the pose is not
+  /// valid(): what the motion checks march by. One exact query where valid() then
+  /// footprint_clearance() would make two.
+  double slack(const Pose2& map_T_base) const noexcept;
 
   double circumscribed() const noexcept { return circumscribed_; }
   double inscribed() const noexcept { return inscribed_; }

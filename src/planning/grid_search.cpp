@@ -109,11 +109,35 @@ int GridSearch::component(Vec2 p) const noexcept {
 }
 
 bool GridSearch::line_of_sight(Vec2 a, Vec2 b) const noexcept {
-  const double step = 0.25 * grid_.resolution();
-  const int n = std::max(1, static_cast<int>(std::ceil(norm(b - a) / step)));
-  for (int k = 0; k <= n; ++k)
-    if (!traversable(a + (b - a) * (static_cast<double>(k) / n))) return false;
+  // Sampled at a quarter cell in grid coordinates: the two ends are transformed once, the
+  // samples are then cell lookups (the same points world_to_cell() would see).
+  const double res = grid_.resolution();
+  const Vec2 ga = grid_.map_T_grid().inverse_transform(a) / res;
+  const Vec2 gb = grid_.map_T_grid().inverse_transform(b) / res;
+  const int n = std::max(1, static_cast<int>(std::ceil(norm(b - a) / (0.25 * res))));
+  for (int k = 0; k <= n; ++k) {
+    const Vec2 g = ga + (gb - ga) * (static_cast<double>(k) / n);
+    const double cx = std::floor(g.x), cy = std::floor(g.y);
+    if (!(cx >= 0.0 && cy >= 0.0 && cx < width_ && cy < height_)) return false;
+    if (mask_[index(static_cast<int>(cx), static_cast<int>(cy))] == 0) return false;
+  }
   return true;
+}
+
+std::uint32_t GridSearch::begin_query() const {
+  const std::size_t n = mask_.size();
+  if (g_.size() != n) {
+    g_.assign(n, 0.0), parent_.assign(n, -1), stamp_.assign(n, 0u);
+    query_ = 0;
+  }
+  if (query_ >= std::numeric_limits<std::uint32_t>::max() - 2u) {  // stamps about to wrap: forget once
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    query_ = 0;
+  }
+  // Two stamps per query: q = reached (g_ valid), q + 1 = expanded (closed); older stamps are
+  // smaller, so no query pays for clearing the map.
+  query_ += 2;
+  return query_ - 1;
 }
 
 GridPath GridSearch::search(Vec2 start, Vec2 goal, double centre_weight, double centre_distance) const {
@@ -130,38 +154,56 @@ GridPath GridSearch::search(Vec2 start, Vec2 goal, double centre_weight, double 
     const double dx = std::abs(c - gc), dy = std::abs(r - gr);
     return 1.001 * res * (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
-  const std::size_t n = mask_.size();
-  if (g_.size() != n) {
-    g_.assign(n, 0.0), parent_.assign(n, -1), stamp_.assign(n, 0u);
-    query_ = 0;
-  }
-  if (++query_ == 0) {  // stamp wrapped: forget everything once
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
-    query_ = 1;
-  }
-  const std::uint32_t q = query_;
-  const auto g = [&](std::size_t i) { return stamp_[i] == q ? g_[i] : std::numeric_limits<double>::infinity(); };
-  using Entry = std::pair<double, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::uint32_t q = begin_query(), closed = q + 1;
+  const auto g = [&](std::size_t i) { return stamp_[i] >= q ? g_[i] : std::numeric_limits<double>::infinity(); };
+  // A cell is expanded at most once; with the slightly inflated heuristic that may keep a path
+  // up to 0.1 % longer. 8-byte heap entries (f as float: a tie broken the other way costs nothing measurable).
+  struct Entry {
+    float f;
+    std::uint32_t i;
+    bool operator>(const Entry& o) const noexcept { return f > o.f; }
+  };
+  std::vector<Entry> heap;
+  heap.reserve(4096);
+  const auto push = [&](float f, std::size_t i) {
+    heap.push_back({f, static_cast<std::uint32_t>(i)});
+    std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+  };
   const std::size_t s = index(sc, sr), t = index(gc, gr);
   g_[s] = 0.0, parent_[s] = -1, stamp_[s] = q;
-  open.push({octile(sc, sr), s});
+  push(static_cast<float>(octile(sc, sr)), s);
   const double step_cost[8] = {res, res, res, res, res * std::sqrt(2.0), res * std::sqrt(2.0),
                                res * std::sqrt(2.0), res * std::sqrt(2.0)};
-  while (!open.empty()) {
-    const auto [f, i] = open.top();
-    open.pop();
-    const int c = static_cast<int>(i % static_cast<std::size_t>(width_));
-    const int r = static_cast<int>(i / static_cast<std::size_t>(width_));
-    if (f > g(i) + octile(c, r) + 1e-9) continue;  // stale entry
+  const std::ptrdiff_t w = width_;
+  const std::ptrdiff_t offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
+  const std::uint8_t* mask = mask_.data();
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
+    const std::size_t i = heap.back().i;
+    heap.pop_back();
+    if (stamp_[i] == closed) continue;  // stale entry
+    stamp_[i] = closed;
     ++out.expanded;
     if (i == t) break;
+    const int c = static_cast<int>(i % static_cast<std::size_t>(width_));
+    const int r = static_cast<int>(i / static_cast<std::size_t>(width_));
+    // Away from the border every neighbour index is valid: plain mask lookups.
+    const bool interior = c > 0 && r > 0 && c + 1 < width_ && r + 1 < height_;
+    const auto open_at = [&](int k) {
+      return interior ? mask[static_cast<std::ptrdiff_t>(i) + offset[k]] != 0 : traversable(c + kDc[k], r + kDr[k]);
+    };
+    bool side[4];
+    for (int k = 0; k < 4; ++k) side[k] = open_at(k);
     for (int k = 0; k < 8; ++k) {
-      const int cc = c + kDc[k], rr = r + kDr[k];
-      if (!traversable(cc, rr)) continue;
-      // No corner cutting: a diagonal step needs both side cells traversable.
-      if (k >= 4 && (!traversable(c + kDc[k], r) || !traversable(c, r + kDr[k]))) continue;
-      const std::size_t j = index(cc, rr);
+      if (k < 4) {
+        if (!side[k]) continue;
+      } else {
+        // No corner cutting: a diagonal step needs both side cells traversable
+        // (k = 4..7 are (+c,+r), (+c,-r), (-c,+r), (-c,-r); sides 0/1 = +c/-c, 2/3 = +r/-r).
+        if (!side[k < 6 ? 0 : 1] || !side[(k % 2 == 0) ? 2 : 3] || !open_at(k)) continue;
+      }
+      const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + offset[k]);
+      if (stamp_[j] == closed) continue;
       double step = step_cost[k];
       if (centre_weight > 0.0 && centre_distance > 0.0) {
         // The penalty only ever adds cost, so the octile heuristic stays admissible.
@@ -172,31 +214,49 @@ GridPath GridSearch::search(Vec2 start, Vec2 goal, double centre_weight, double 
       if (ng + 1e-9 < g(j)) {
         g_[j] = ng, stamp_[j] = q;
         parent_[j] = static_cast<std::int32_t>(i);
-        open.push({ng + octile(cc, rr), j});
+        push(static_cast<float>(ng + octile(c + kDc[k], r + kDr[k])), j);
       }
     }
   }
-  if (stamp_[t] != q) return out;
-  for (std::size_t i = t;; i = static_cast<std::size_t>(parent_[i])) {
-    out.points.push_back(grid_.cell_center(static_cast<int>(i % static_cast<std::size_t>(width_)),
-                                           static_cast<int>(i / static_cast<std::size_t>(width_))));
-    if (i == s) break;
+  if (stamp_[t] < q) return out;
+  finish(s, t, out);
+  return out;
+}
+
+void GridSearch::finish(std::size_t s, std::size_t t, GridPath& out) const {
+  // Parents may be several cells away along a row, column or diagonal (jump point search):
+  // each link is walked cell by cell, so `points` is always the 8-connected cell path.
+  const auto col = [&](std::size_t i) { return static_cast<int>(i % static_cast<std::size_t>(width_)); };
+  const auto row = [&](std::size_t i) { return static_cast<int>(i / static_cast<std::size_t>(width_)); };
+  for (std::size_t i = t; i != s; i = static_cast<std::size_t>(parent_[i])) {
+    const std::size_t p = static_cast<std::size_t>(parent_[i]);
+    const int dc = (col(p) > col(i)) - (col(p) < col(i)), dr = (row(p) > row(i)) - (row(p) < row(i));
+    for (int c = col(i), r = row(i); c != col(p) || r != row(p); c += dc, r += dr) out.points.push_back(grid_.cell_center(c, r));
   }
+  out.points.push_back(grid_.cell_center(col(s), row(s)));
   std::reverse(out.points.begin(), out.points.end());
   out.found = true;
   out.length = path_length(out.points);
-  // Greedy string pulling: from each kept point advance while the next point is still in sight
-  // (forward, so the cost grows with the path, not with its square).
+  // Greedy string pulling over the path's turn cells (where its direction changes; the straight
+  // runs between them add nothing a vertex could cut): from each kept point advance while the
+  // next turn is still in sight. A jump point path has a few dozen turns where its cells number
+  // thousands, and each sight test costs its length.
+  std::vector<Vec2> turns;
+  turns.push_back(out.points.front());
+  for (std::size_t i = 1; i + 1 < out.points.size(); ++i) {
+    const Vec2 d0 = out.points[i] - out.points[i - 1], d1 = out.points[i + 1] - out.points[i];
+    if (std::fabs(cross(d0, d1)) > 1e-12 || dot(d0, d1) < 0.0) turns.push_back(out.points[i]);
+  }
+  if (out.points.size() > 1) turns.push_back(out.points.back());
   std::size_t a = 0;
-  out.smoothed.push_back(out.points.front());
-  while (a + 1 < out.points.size()) {
+  out.smoothed.push_back(turns.front());
+  while (a + 1 < turns.size()) {
     std::size_t b = a + 1;
-    while (b + 1 < out.points.size() && line_of_sight(out.points[a], out.points[b + 1])) ++b;
-    out.smoothed.push_back(out.points[b]);
+    while (b + 1 < turns.size() && line_of_sight(turns[a], turns[b + 1])) ++b;
+    out.smoothed.push_back(turns[b]);
     a = b;
   }
   out.smoothed_length = path_length(out.smoothed);
-  return out;
 }
 
 }  // namespace walkmate

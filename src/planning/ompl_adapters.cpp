@@ -42,8 +42,9 @@ double FieldMotionValidator::valid_until(const ob::State* s1, const ob::State* s
     // point can reach the margin before moving by the slack, so the next check may be that far.
     double slack = fv_->clearance_lower_bound(p.position()) - fv_->margin();
     if (slack <= 0.0) {
-      if (!si_->satisfiesBounds(tmp) || !fv_->valid(p)) break;
-      slack = fv_->footprint_clearance(p) - fv_->margin();
+      if (!si_->satisfiesBounds(tmp)) break;
+      slack = fv_->slack(p);
+      if (slack < 0.0) break;
     }
     last_ok = t;
     if (t >= 1.0) break;

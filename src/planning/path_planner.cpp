@@ -56,7 +56,9 @@ struct PathPlanner::Impl {
   void yaw_along_path(std::vector<Pose2>& poses) const;
   bool motion_valid(const Pose2& a, const Pose2& b) const;
   std::unique_ptr<GridSearch> band_search;  // cells with the inscribed disc clear, per map
-  bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses) const;
+  bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses, Clock::time_point deadline) const;
+  void pull_taut(std::vector<Pose2>& poses, Clock::time_point deadline) const;
+  bool band_may_shorten(const Pose2& start, const Pose2& goal, double route_length) const;
 };
 
 namespace {
@@ -123,7 +125,14 @@ void PathPlanner::Impl::rebuild() {
   if (config.exact_footprint) {
     FootprintConfig fc;
     fc.vertices = config.footprint;
-    exact.configure(*grid, Footprint(fc));
+    // The exact check only runs in the band (field distance below circumscribed + margin),
+    // where the clearance is below circumscribed - inscribed + margin: a query range just past
+    // that keeps it exact there and examines a fraction of the cells of the 2 m default.
+    const Footprint footprint(fc);
+    ClearanceConfig cc;
+    cc.query_range_m = footprint.circumscribed_radius() - inscribed_radius(config.footprint) + margin + 2.0 * grid->resolution();
+    cc.field_max_distance_m = cc.query_range_m + footprint.circumscribed_radius() + 1.0;
+    exact.configure(*grid, footprint, cc);
   }
   fv = FootprintValidity(field.get(), config.footprint, margin, config.exact_footprint ? &exact : nullptr);
   prior_fv = fv;
@@ -282,7 +291,7 @@ bool PathPlanner::Impl::grid_route(const GridSearch& gs, const Pose2& start, con
                                    std::vector<Pose2>& poses) const {
   Vec2 a, b;
   if (!anchor(gs, start, a) || !anchor(gs, goal, b)) return false;
-  const GridPath g = gs.search(a, b);
+  const GridPath g = gs.jump_point_search(a, b);
   if (!g.found) return false;
   poses.assign(1, start);
   for (const Vec2& q : g.smoothed) poses.push_back({q.x, q.y, 0.0});
@@ -316,7 +325,8 @@ void PathPlanner::Impl::shorten(std::vector<Pose2>& poses, const ob::GoalPtr& go
   for (unsigned int i = 0; i < path.getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path.getState(i)));
 }
 
-bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses) const {
+bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses,
+                                   Clock::time_point deadline) const {
   Vec2 a, b;
   if (!band_search || !anchor(*band_search, start, a) || !anchor(*band_search, goal, b)) return false;
   // Kept to the middle of passages: in the band only some yaws fit, most where it is widest.
@@ -348,7 +358,55 @@ bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::v
     if (!fits) return false;
     poses.push_back(p);
   }
+  pull_taut(poses, deadline);
   return true;
+}
+
+bool PathPlanner::Impl::band_may_shorten(const Pose2& start, const Pose2& goal, double route_length) const {
+  // The band's shortest cell path (jump point search, a fraction of a millisecond) bounds what
+  // the centred band route can gain: most long routes are no detour (the building's corridors
+  // go round), and the centred search, the pose fitting and the pulling cost several ms.
+  Vec2 a, b;
+  if (!band_search || !anchor(*band_search, start, a) || !anchor(*band_search, goal, b)) return false;
+  const GridPath quick = band_search->jump_point_search(a, b);
+  return quick.found && quick.smoothed_length + norm(a - start.position()) + norm(b - goal.position()) < 0.95 * route_length;
+}
+
+void PathPlanner::Impl::pull_taut(std::vector<Pose2>& poses, Clock::time_point deadline) const {
+  // Greedy string pulling of a valid pose chain: from each kept pose, the farthest later pose
+  // a straight SE(2) motion reaches (galloping, then bisection: O(log n) motion checks per kept
+  // vertex). Only checked motions are kept, so the result is valid whether or not visibility
+  // is monotone along the chain. OMPL's reduceVertices on the raw chain of a band route (a
+  // pose per cell, hundreds) made a few hundred random long checks: 6-37 ms on ut_gdc_3ne.
+  // Past the deadline the rest of the chain is kept as it is (valid, only longer).
+  const std::size_t n = poses.size();
+  if (n < 3) return;
+  std::vector<Pose2> out{poses.front()};
+  std::size_t a = 0;
+  while (a + 1 < n) {
+    if (Clock::now() >= deadline) {
+      out.insert(out.end(), poses.begin() + static_cast<std::ptrdiff_t>(a) + 1, poses.end());
+      break;
+    }
+    std::size_t ok = a + 1, bad = n;  // consecutive poses of the chain are valid motions
+    for (std::size_t step = 1;; step *= 2) {
+      const std::size_t candidate = std::min(ok + step, n - 1);
+      if (candidate == ok) break;
+      if (!motion_valid(poses[a], poses[candidate])) {
+        bad = candidate;
+        break;
+      }
+      ok = candidate;
+    }
+    while (bad < n && bad > ok + 1) {
+      const std::size_t mid = ok + (bad - ok) / 2;
+      if (motion_valid(poses[a], poses[mid])) ok = mid;
+      else bad = mid;
+    }
+    out.push_back(poses[ok]);
+    a = ok;
+  }
+  poses = std::move(out);
 }
 
 void PathPlanner::set_live_obstacles(const LiveObstacles& obstacles) {
@@ -440,14 +498,14 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     // than the straight distance may be a detour round the building, so the band's is tried too.
     const double direct = norm(goal_fit.position() - start.position());
     std::vector<Pose2> band;
-    if (planar_length(poses) > 1.5 * direct + 1.0 && m.band_route(start, goal_fit, band) &&
-        planar_length(band) < planar_length(poses)) {
+    if (planar_length(poses) > 1.5 * direct + 1.0 && m.band_may_shorten(start, goal_fit, planar_length(poses)) &&
+        m.band_route(start, goal_fit, band, shorten_deadline) && planar_length(band) < planar_length(poses)) {
       poses = std::move(band);
       return done(PathSource::band_grid);
     }
     return done(PathSource::grid);
   }
-  if (m.band_route(start, goal_fit, poses)) return done(PathSource::band_grid);
+  if (m.band_route(start, goal_fit, poses, shorten_deadline)) return done(PathSource::band_grid);
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);
   ob::ScopedState<ob::SE2StateSpace> ss(m.space);

@@ -47,6 +47,10 @@ class OccupancyGrid {
   int height_ = 0;
   double resolution_ = 0.0;
   Pose2 map_T_grid_{};
+  // cos/sin of map_T_grid_.yaw, once: world_to_cell() and cell_center() sit in the planner's
+  // inner loops (line-of-sight sampling, A*), where a sin/cos per call was a third of the time.
+  double cos_yaw_ = 1.0;
+  double sin_yaw_ = 0.0;
   std::vector<Cell> cells_;
 };
 

@@ -58,6 +58,11 @@ class GridSearch {
   /// field distance d is below centre_distance: routes keep to the middle of doorways (then the
   /// result is no longer the shortest path; 0 gives the reference length).
   GridPath search(Vec2 start, Vec2 goal, double centre_weight = 0.0, double centre_distance = 0.0) const;
+  /// The same shortest path problem (no centre weight) by jump point search (Harabor & Grastien
+  /// 2011, in the variant that never cuts a corner): on building maps it expands one to two
+  /// orders of magnitude fewer cells than search(), which stays as the reference. The path has
+  /// the optimal octile length; among equally short paths it may pick another one than search().
+  GridPath jump_point_search(Vec2 start, Vec2 goal) const;
 
   const OccupancyGrid& grid() const noexcept { return grid_; }
   std::size_t traversable_count() const noexcept { return traversable_count_; }
@@ -66,6 +71,9 @@ class GridSearch {
   std::size_t index(int col, int row) const noexcept {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(col);
   }
+
+  std::uint32_t begin_query() const;                        // the query's "reached" stamp
+  void finish(std::size_t s, std::size_t t, GridPath& out) const;  // parents -> points, smoothed
 
   OccupancyGrid grid_;               // geometry only (cells kept for world_to_cell)
   int width_ = 0, height_ = 0;
