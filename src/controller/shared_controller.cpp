@@ -55,6 +55,13 @@ BlendConfig effective_blend(const SharedControllerConfig& c) {
   return b;
 }
 
+// Pushed at the front shoulders, the base drives reversed: its paths face backwards.
+PlanningConfig effective_planning(const SharedControllerConfig& c) {
+  PlanningConfig p = c.planning;
+  p.travel_yaw_offset = c.mode != ControlMode::follow && c.patient.reversed ? kPi : 0.0;
+  return p;
+}
+
 SafetyConfig effective_safety(const SharedControllerConfig& c) {
   SafetyConfig s = c.safety;
   s.limits = c.planner.limits;
@@ -129,7 +136,7 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
   }
   m.corridor = Corridor{};
   if (config.use_planner && m.prior) {
-    m.planner.configure(config.planning);
+    m.planner.configure(effective_planning(config));
     auto field = std::make_shared<DistanceField>();
     field->build(*m.prior, true, 5.0);
     m.planner.set_map(m.prior, field);
@@ -151,7 +158,8 @@ void SharedController::set_route(const std::vector<Vec2>& route) {
     const Vec2 from = i == 0 ? route[0] : route[i - 1];
     const Vec2 to = i == 0 && route.size() > 1 ? route[1] : route[i];
     const Vec2 d = to - from;
-    poses.push_back(Pose2{route[i].x, route[i].y, squared_norm(d) > 0 ? std::atan2(d.y, d.x) : 0.0});
+    const double travel = squared_norm(d) > 0 ? std::atan2(d.y, d.x) : 0.0;
+    poses.push_back(Pose2{route[i].x, route[i].y, wrap_angle(travel + effective_planning(impl_->config).travel_yaw_offset)});
   }
   impl_->planner.set_route(std::move(poses));
 }

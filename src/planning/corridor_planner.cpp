@@ -297,7 +297,7 @@ bool CorridorPlanner::Impl::plan_intent(const PlanRequest& req, PlannedPath& out
   const Vec2 dir = normalized(req.intent_velocity);
   const double required = circumscribed + config.safety_margin;
   const Vec2 base = req.map_T_base.position();
-  const double heading = std::atan2(dir.y, dir.x);
+  const double heading = wrap_angle(std::atan2(dir.y, dir.x) + config.travel_yaw_offset);
   Vec2 g;
   if (planning_detail::snap_lookahead(planner, required, base, dir, config.lookahead_distance,
                                       config.goal_snap_radius, g)) {

@@ -54,6 +54,7 @@ struct PathPlanner::Impl {
 
   void rebuild();
   void yaw_along_path(std::vector<Pose2>& poses) const;
+  void face_along_segments(std::vector<Pose2>& poses) const;
   bool motion_valid(const Pose2& a, const Pose2& b) const;
   std::unique_ptr<GridSearch> band_search;  // cells with the inscribed disc clear, per map
   bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses, Clock::time_point deadline) const;
@@ -75,6 +76,19 @@ void set_state(ob::SE2StateSpace::StateType* s, const Pose2& p) {
   s->setXY(p.x, p.y);
   s->setYaw(yaw >= kPi ? -kPi : yaw);
 }
+
+// PathSimplifier draws from its own RNG, seeded from OMPL's process-wide seed sequence: the
+// shortcuts of a plan depended on how many simplifiers the process had made before (in the
+// benchmark, on the scenarios run earlier in the same process). Seeded per plan, the same
+// request gives the same path.
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, const ob::GoalPtr& goal, const ob::OptimizationObjectivePtr& objective,
+                   unsigned long seed)
+      : og::PathSimplifier(si, goal, objective) {
+    if (seed != 0) rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
+  }
+};
 
 }  // namespace
 
@@ -263,9 +277,43 @@ void PathPlanner::Impl::yaw_along_path(std::vector<Pose2>& poses) const {
     const Vec2 d = poses[i + 1].position() - poses[i - 1].position();
     if (squared_norm(d) < 1e-12) continue;
     Pose2 p = poses[i];
-    p.yaw = std::atan2(d.y, d.x);
+    p.yaw = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
     if (fv.valid(p) && motion_valid(poses[i - 1], p) && motion_valid(p, poses[i + 1])) poses[i] = p;
   }
+}
+
+void PathPlanner::Impl::face_along_segments(std::vector<Pose2>& poses) const {
+  // Between two vertices the yaw is interpolated: a turn from the start's heading to the goal's
+  // spread over a 7 m segment kept the base turned 45 degrees off the way it moved, so it went
+  // sideways for metres (round the care home's corner it took 1.65x the time of the push
+  // alone). The person walks behind the base: along a segment the base faces the segment's
+  // direction and turns within kTurnLength of its ends, wherever those poses and motions fit.
+  constexpr double kTurnLength = 0.4, kAligned = 0.05;
+  if (poses.size() < 2) return;
+  std::vector<Pose2> out{poses.front()};
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const Pose2 a = poses[i - 1], b = poses[i];
+    const Vec2 d = b.position() - a.position();
+    const double len = norm(d);
+    if (len < 3.0 * fv.field()->resolution() + 1e-9) {
+      out.push_back(b);
+      continue;
+    }
+    const double heading = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
+    if (std::fabs(wrap_angle(a.yaw - heading)) < kAligned && std::fabs(wrap_angle(b.yaw - heading)) < kAligned) {
+      out.push_back(b);
+      continue;
+    }
+    const double e = std::min(kTurnLength, len / 3.0);
+    const Vec2 u = d / len;
+    const Pose2 p1{a.x + u.x * e, a.y + u.y * e, heading}, p2{b.x - u.x * e, b.y - u.y * e, heading};
+    if (fv.valid(p1) && fv.valid(p2) && motion_valid(a, p1) && motion_valid(p1, p2) && motion_valid(p2, b)) {
+      out.push_back(p1);
+      out.push_back(p2);
+    }
+    out.push_back(b);
+  }
+  poses = std::move(out);
 }
 
 bool PathPlanner::Impl::anchor(const GridSearch& gs, const Pose2& p, Vec2& cell_centre) const {
@@ -298,7 +346,7 @@ bool PathPlanner::Impl::grid_route(const GridSearch& gs, const Pose2& start, con
   poses.push_back(goal);
   for (std::size_t i = 1; i + 1 < poses.size(); ++i) {
     const Vec2 d = poses[i + 1].position() - poses[i - 1].position();
-    poses[i].yaw = std::atan2(d.y, d.x);
+    poses[i].yaw = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
   }
   // Consecutive duplicates (an anchor equal to the start's cell centre) are harmless; every
   // straight motion must be valid, including the turns at the ends.
@@ -318,7 +366,7 @@ void PathPlanner::Impl::shorten(std::vector<Pose2>& poses, const ob::GoalPtr& go
   // is not interruptible and costs a few ms on long paths). The full simplify() would also
   // B-spline smooth and always spend the whole budget; the grid routes are string-pulled
   // already, so one round takes most of what there is to gain.
-  og::PathSimplifier simplifier(si, goal, objective);
+  SeededSimplifier simplifier(si, goal, objective, config.seed);
   if (Clock::now() < deadline) simplifier.reduceVertices(path);
   if (Clock::now() < deadline) simplifier.shortcutPath(path);
   poses.clear();
@@ -344,7 +392,7 @@ bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::v
     double along = goal.yaw;
     if (i < n) {
       const Vec2 d = g.points[std::min(n - 1, i + 3)] - g.points[i >= 3 ? i - 3 : 0];
-      along = std::atan2(d.y, d.x);
+      along = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
       p = {g.points[i].x, g.points[i].y, along};
     } else {
       p = goal;  // the goal's yaw is fixed
@@ -470,6 +518,7 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     out.status = Status::ok;
     out.source = PathSource::straight;
     out.poses = {start, goal_fit};
+    m.face_along_segments(out.poses);
     return finish(out);
   }
 
@@ -485,6 +534,7 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
   const auto done = [&](PathSource source) -> PlannedPath {
     m.shorten(poses, goals, shorten_deadline);
     m.yaw_along_path(poses);
+    m.face_along_segments(poses);
     out.status = Status::ok;
     out.source = source;
     out.poses = std::move(poses);
@@ -532,6 +582,7 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     for (unsigned int i = 0; i < path->getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path->getState(i)));
     m.shorten(poses, goals, deadline);
     m.yaw_along_path(poses);
+    m.face_along_segments(poses);
     out.status = Status::ok;
     out.source = PathSource::sampling;
     out.poses = std::move(poses);

@@ -38,6 +38,8 @@ double inscribed_radius(const std::vector<Vec2>& footprint) {
 }
 
 std::string check(const PlanningConfig& c) {
+  if (!(c.travel_yaw_offset == 0.0 || std::fabs(c.travel_yaw_offset - kPi) < 1e-9))
+    return fail("travel_yaw_offset", c.travel_yaw_offset, "must be 0 or pi");
   if (c.footprint.size() < 3) return fail("footprint.size", static_cast<double>(c.footprint.size()), "needs >= 3 vertices");
   for (const Vec2& p : c.footprint)
     if (!is_finite(p)) return fail("footprint", p.x, "vertices must be finite");

@@ -122,13 +122,18 @@ bool SimPerson::stop_episode(double t, double dt) {
 
 Vec2 SimPerson::route_direction(Vec2 from, double lookahead) {
   if (route_.size() < 2) return {};
-  // Advance along the polyline while the point has passed the current segment's end.
+  // Advance along the polyline while the point has passed the current segment's end, or has
+  // come round a corner: within kCornerRadius of it, as the planner counts a route point
+  // reached (PlanningConfig::route_reached_radius). A person steering a walker round a corridor
+  // corner starts the turn before the corner; with a 0.25 m radius the simulated walker pulled
+  // the base back to the corner point after the base had begun the turn.
+  constexpr double kCornerRadius = 0.5;
   while (route_.size() >= 2 && segment_ + 2 < route_.size()) {
     const Vec2 a = route_[segment_], b = route_[segment_ + 1];
     const Vec2 ab = b - a;
     const double l2 = squared_norm(ab);
     const double s = l2 > 0.0 ? dot(from - a, ab) / l2 : 1.0;
-    if (s < 1.0 && norm(from - b) > 0.25) break;
+    if (s < 1.0 && norm(from - b) > kCornerRadius) break;
     ++segment_;
   }
   if (route_.size() < 2) return {};

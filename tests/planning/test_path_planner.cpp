@@ -138,3 +138,75 @@ TEST(PathPlanner, SamplingPlannerAloneFindsClearPaths) {
 }
 
 }  // namespace walkmate
+
+namespace walkmate {
+namespace {
+
+// The yaw half-way along a path's straight stretch (between vertices, away from the ends).
+double yaw_midway(const std::vector<Pose2>& poses) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) total += norm(poses[i].position() - poses[i - 1].position());
+  double s = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const double len = norm(poses[i].position() - poses[i - 1].position());
+    if (s + len >= 0.5 * total) {
+      const double t = len > 0.0 ? (0.5 * total - s) / len : 0.0;
+      return wrap_angle(poses[i - 1].yaw + wrap_angle(poses[i].yaw - poses[i - 1].yaw) * t);
+    }
+    s += len;
+  }
+  return poses.back().yaw;
+}
+
+}  // namespace
+
+TEST(PathPlanner, FacesAlongTheWayAndTurnsNearTheEnds) {
+  // The care home's north corridor, straight: the start faces east, the goal north. The base
+  // must face north along the way (the person walks behind it), not turn over the whole 6 m.
+  const auto m = test::load_map("aaf_care_home");
+  PathPlanner planner;
+  planner.configure(test_config());
+  planner.set_map(m.grid, m.field);
+  const Pose2 start{-4.75, -69.6, 0.0}, goal{-4.7, -63.6, kPi / 2};
+  ASSERT_TRUE(planner.valid(start) && planner.valid(goal));
+  const PlannedPath p = planner.plan(start, goal);
+  ASSERT_EQ(p.status, Status::ok);
+  EXPECT_TRUE(planner.path_valid(p.poses));
+  EXPECT_NEAR(yaw_midway(p.poses), kPi / 2, 0.1);
+  EXPECT_NEAR(p.poses.front().yaw, 0.0, 1e-9);  // the start pose is the base's own
+
+  // Pushed at the front shoulders the base drives reversed: its back leads along the way.
+  PlanningConfig reversed = test_config();
+  reversed.travel_yaw_offset = kPi;
+  PathPlanner backwards;
+  backwards.configure(reversed);
+  backwards.set_map(m.grid, m.field);
+  const Pose2 rstart{-4.75, -69.6, kPi}, rgoal{-4.7, -63.6, -kPi / 2};
+  const PlannedPath r = backwards.plan(rstart, rgoal);
+  ASSERT_EQ(r.status, Status::ok);
+  EXPECT_TRUE(backwards.path_valid(r.poses));
+  EXPECT_NEAR(wrap_angle(yaw_midway(r.poses) + kPi / 2), 0.0, 0.1);
+}
+
+TEST(PathPlanner, SameRequestSamePathWhateverRanBefore) {
+  // The path simplifier's random shortcuts are seeded per plan: a second planner with the same
+  // seed, after other plans in the same process, returns the very same path.
+  const auto m = test::load_map("intel_lab");
+  const auto run = [&](int warmup) {
+    PathPlanner planner;
+    planner.configure(test_config());
+    planner.set_map(m.grid, m.field);
+    for (int i = 0; i < warmup; ++i) (void)planner.plan({5.4, 5.4, 0.0}, {17.3, 20.9, 0.0});
+    return planner.plan({4.6, 6.7, 0.0}, {17.3, 20.9, 0.0});
+  };
+  const PlannedPath a = run(0), b = run(3);
+  ASSERT_EQ(a.status, Status::ok);
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    EXPECT_EQ(a.poses[i].x, b.poses[i].x);
+    EXPECT_EQ(a.poses[i].y, b.poses[i].y);
+    EXPECT_EQ(a.poses[i].yaw, b.poses[i].yaw);
+  }
+}
+
+}  // namespace walkmate

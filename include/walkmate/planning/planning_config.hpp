@@ -54,6 +54,12 @@ struct PlanningConfig {
   /// the inscribed disc is clear, with the yaw turned along the route where it fits.
   bool grid_routes = true;
 
+  /// The base's yaw relative to its direction of travel along a path (rad): 0 when the person
+  /// walks behind and pushes the back; pi when they push the front shoulders and the base
+  /// drives reversed (method finding 3). Path poses face travel + this offset; the callers'
+  /// goals (route headings, the push direction) carry it too. Must be 0 or pi.
+  double travel_yaw_offset = 0.0;
+
   /// Intent mode: distance of the look-ahead goal in the direction of the person's push.
   double lookahead_distance = 4.0;
   /// Intent mode: how far the look-ahead goal may be moved to reach free space.
