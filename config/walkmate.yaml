@@ -23,6 +23,7 @@ control:
   rate_hz: 50.0          # Pepper's motion cycle
   stop_distance_m: 0.10  # ALMotion's tangential security distance
   horizon_s: 0.6         # clearance prediction horizon of the blend
+  stop_zone_time_s: 3.5  # stop zone ahead: unmapped obstacles within stop_distance + v*3.5 s + braking stop the base
 
 sensor_layout: pepper_sensors.yaml        # relative to this file; empty = built-in Pepper layout
 # Per-patient options (input joints and gains, reversed orientation for front-shoulder pushing,

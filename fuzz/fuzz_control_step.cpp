@@ -82,6 +82,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   SharedControllerConfig config;
   config.mode = static_cast<ControlMode>(in.u8() % 3);
   config.use_planner = false;
+  // A 3 m clearance window instead of 6 m: a quarter of the cells to roll and rebuild per step
+  // under ASan (the episodes stay inside the corridor's 2 m), so libFuzzer runs several times
+  // as many episodes in the CI stage's 20 s.
+  config.clearance.size_m = 3.0;
+  config.clearance.query_range_m = 1.0;
+  config.clearance.field_max_distance_m = 1.5;
   SharedController controller;
   controller.configure(config, corridor_map());
   const MotionLimits lim = controller.config().planner.limits;

@@ -29,6 +29,10 @@ std::string check(const LocalClearanceConfig& c) {
     s << "local_clearance.size = " << c.size_m << ": must be in [1, 40] m and at most 1000 cells";
   } else if (!(c.hit_lifetime_s > 0.0 && c.hit_lifetime_s <= 600.0)) {
     s << "local_clearance.hit_lifetime = " << c.hit_lifetime_s << ": must be in (0, 600] s";
+  } else if (!(c.unmapped_recent_s > 0.0 && c.unmapped_recent_s <= c.hit_lifetime_s)) {
+    s << "local_clearance.unmapped_recent = " << c.unmapped_recent_s << ": must be in (0, hit_lifetime] s";
+  } else if (!(c.unmapped_prior_gap_m >= 0.0 && c.unmapped_prior_gap_m <= 1.0)) {
+    s << "local_clearance.unmapped_prior_gap = " << c.unmapped_prior_gap_m << ": must be in [0, 1] m";
   } else if (!(c.query_range_m > 0.0 && c.query_range_m + 0.3 + c.resolution_m <= 0.5 * c.size_m)) {
     s << "local_clearance.query_range = " << c.query_range_m << ": must be > 0 and <= size / 2 - 0.3 m - 1 cell";
   } else if (!(c.field_max_distance_m > c.query_range_m && c.field_max_distance_m <= c.size_m)) {
@@ -64,7 +68,9 @@ void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Foot
   hit_time_.assign(cells, kNever);
   hit_key_.assign(cells, kNoCell);
   hit_laser_.assign(cells, 0);
+  first_seen_.assign(cells, kNever);
   mask_.assign(cells, 0);
+  unmapped_mask_.assign(cells, 0);
   last_laser_stamp_.assign(static_cast<std::size_t>(kMaxLasers), kNever);
   last_sonar_stamp_.assign(static_cast<std::size_t>(kMaxSonars), kNever);
   last_contact_stamp_ = kNever;
@@ -89,9 +95,12 @@ void LocalClearanceMap::mark_hit(Vec2 p, double stamp, bool laser) noexcept {
     hit_key_[s] = k;  // the slot held a cell that has left the window (or nothing)
     hit_time_[s] = stamp;
     hit_laser_[s] = laser ? 1 : 0;
+    first_seen_[s] = stamp;
   } else {
-    // A hit cleared by a beam (-inf) starts afresh; otherwise the sources accumulate.
-    hit_laser_[s] = static_cast<std::uint8_t>((hit_time_[s] == kNever ? 0 : hit_laser_[s]) | (laser ? 1 : 0));
+    // A hit cleared by a beam (-inf) or decayed starts afresh; otherwise the sources accumulate.
+    const bool fresh = hit_time_[s] == kNever || stamp - hit_time_[s] > config_.hit_lifetime_s;
+    hit_laser_[s] = static_cast<std::uint8_t>((fresh ? 0 : hit_laser_[s]) | (laser ? 1 : 0));
+    if (fresh) first_seen_[s] = stamp;
     hit_time_[s] = std::max(hit_time_[s], stamp);
   }
 }
@@ -242,6 +251,30 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
     }
   }
   live_count_ = live;
+  // Unmapped obstacles: laser hits away from every prior obstacle (sonar arcs and bumper hits
+  // mark too broadly to stop on).
+  const int gap = static_cast<int>(std::ceil(config_.unmapped_prior_gap_m / res_ - 1e-9));
+  int unmapped = 0;
+  for (int j = 0; j < n_; ++j) {
+    const std::int64_t gy = gy0_ + j;
+    const std::int64_t sy = ((gy % n) + n) % n;
+    std::uint8_t* out = unmapped_mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+    const std::uint8_t* any = mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+    for (int i = 0; i < n_; ++i) {
+      out[i] = 0;
+      if (any[i] == 0) continue;
+      const std::int64_t gx = gx0_ + i;
+      const auto s = static_cast<std::size_t>(sy * n + ((gx % n) + n) % n);
+      if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || now - hit_time_[s] > config_.unmapped_recent_s) continue;
+      bool near_prior = false;
+      for (int dj = -gap; dj <= gap && !near_prior; ++dj)
+        for (int di = -gap; di <= gap && !near_prior; ++di) near_prior = prior_obstacle_cell(gx + di, gy + dj);
+      if (near_prior) continue;
+      out[i] = 1;
+      ++unmapped;
+    }
+  }
+  unmapped_count_ = unmapped;
   field_.rebuild_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
   return status;
 }
@@ -333,6 +366,30 @@ SweepResult LocalClearanceMap::sweep(const Pose2& map_T_base, Vec2 direction, Di
   if (!configured_ || !is_finite(map_T_base) || !is_finite(direction)) return SweepResult{};
   const double cap = 0.5 * config_.size_m - footprint_.circumscribed_radius() - res_;
   const clearance_detail::CellMask m{mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
+  return clearance_detail::query_sweep(m, footprint_, map_T_base, direction, frame, std::min(max_distance_m, cap));
+}
+
+double LocalClearanceMap::unmapped_age(Vec2 p, double radius_m) const noexcept {
+  if (!configured_ || !is_finite(p) || !(radius_m >= 0.0)) return 0.0;
+  const std::int64_t cx = floor_cell((p.x - anchor_.x) / res_), cy = floor_cell((p.y - anchor_.y) / res_);
+  const int r = std::min(n_ / 2, static_cast<int>(std::ceil(radius_m / res_)));
+  double oldest = now_;
+  for (std::int64_t gy = cy - r; gy <= cy + r; ++gy)
+    for (std::int64_t gx = cx - r; gx <= cx + r; ++gx) {
+      if (gx < gx0_ || gy < gy0_ || gx >= gx0_ + n_ || gy >= gy0_ + n_) continue;
+      const std::size_t s = slot_of(gx, gy);
+      if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || now_ - hit_time_[s] > config_.hit_lifetime_s) continue;
+      if (prior_obstacle_cell(gx, gy)) continue;
+      oldest = std::min(oldest, first_seen_[s]);
+    }
+  return now_ - oldest;
+}
+
+SweepResult LocalClearanceMap::sweep_unmapped(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame,
+                                              double max_distance_m) const noexcept {
+  if (!configured_ || !is_finite(map_T_base) || !is_finite(direction)) return SweepResult{};
+  const double cap = 0.5 * config_.size_m - footprint_.circumscribed_radius() - res_;
+  const clearance_detail::CellMask m{unmapped_mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
   return clearance_detail::query_sweep(m, footprint_, map_T_base, direction, frame, std::min(max_distance_m, cap));
 }
 

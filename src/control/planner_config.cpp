@@ -15,6 +15,8 @@ std::string check(const PlannerConfig& c) {
   std::ostringstream s;
   if (!(c.control.rate_hz >= 1.0 && c.control.rate_hz <= 1000.0)) {
     s << "control.rate_hz = " << c.control.rate_hz << ": must be in [1, 1000]";
+  } else if (!(c.control.stop_zone_time_s >= 0.0 && c.control.stop_zone_time_s <= 10.0)) {
+    s << "control.stop_zone_time_s = " << c.control.stop_zone_time_s << ": must be in [0, 10] s";
   } else if (!(c.control.stop_distance_m >= 0.0 && c.control.stop_distance_m <= 1.0)) {
     s << "control.stop_distance_m = " << c.control.stop_distance_m << ": must be in [0, 1] m";
   } else if (!(c.control.horizon_s > 0.0 && c.control.horizon_s <= 5.0)) {
@@ -55,6 +57,7 @@ PlannerConfig parse_planner_config(const std::string& yaml_text, const std::stri
     c.control.rate_hz = s->number_in("rate_hz", c.control.rate_hz, 1.0, 1000.0);
     c.control.stop_distance_m = s->number_in("stop_distance_m", c.control.stop_distance_m, 0.0, 1.0);
     c.control.horizon_s = s->number_in("horizon_s", c.control.horizon_s, 0.02, 5.0);
+    c.control.stop_zone_time_s = s->number_in("stop_zone_time_s", c.control.stop_zone_time_s, 0.0, 10.0);
     s->finish();
   }
   // Relative paths inside the file are relative to the file's folder.

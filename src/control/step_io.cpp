@@ -12,6 +12,7 @@ const char* to_string(ActiveConstraint c) noexcept {
     case ActiveConstraint::backward: return "backward";
     case ActiveConstraint::lateral: return "lateral";
     case ActiveConstraint::stop: return "stop";
+    case ActiveConstraint::stop_zone: return "stop_zone";
   }
   return "?";
 }

@@ -107,6 +107,7 @@ struct SharedController::Impl {
   Blender blender;
   Corridor corridor;  // the step's copy of the newest corridor (fixed capacity)
   double last_inline_plan = -1e300;  // inline_planning: step time of the last plan
+  bool way_blocked = false;          // the stop zone holds the base (see step())
   double inline_planning_s = 0.0;    // inline_planning: this step's planning time (not the step's)
   LiveObstacles live; // the window's live obstacles for the planner (fixed capacity, no stack copy)
   StepDetails details;
@@ -147,6 +148,7 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
     }
   }
   m.details = StepDetails{};
+  m.way_blocked = false;
   m.configured = true;
 }
 
@@ -308,6 +310,42 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
       proposed.omega = 0.0;
       out.active_constraint = ActiveConstraint::clearance;
     }
+  }
+
+  // The stop zone (after Nav2's collision monitor): the lane the footprint sweeps straight
+  // ahead, as long as it takes to react and brake at the wanted speed (the push, not the
+  // command: a stopped base must not creep into a shrunken zone). The blend alone keeps only
+  // the stop distance and the rule toward the nearest point: it crept on toward a person who
+  // stepped into a narrow corridor, and the planner's corridor squeezed round them.
+  //  - It stops for what appears in the way: an unmapped obstacle (not in the prior map) in the
+  //    lane of the proposed motion, first seen less than kAppearedS ago. A chair seen from
+  //    afar is older by the time it is that close: the corridor leads round it.
+  //  - The stop holds, whatever the corridor says, while the lane in the direction the person
+  //    pushes holds any unmapped obstacle; it lifts as soon as the lasers see the lane clear.
+  // The mapped walls stay the planner's and the blend's: no false stops there. Follow mode has
+  // no push to hold for; it keeps its place by the person through the blend.
+  constexpr double kAppearedS = 1.0;
+  if (pose_ok && m.config.mode == ControlMode::assisted && m.config.planner.control.stop_zone_time_s > 0.0 &&
+      wants_motion) {
+    const double v = std::min(m.config.planner.limits.max_speed, std::max(norm(proposed.linear()), norm(u_h.linear())));
+    const double zone = m.config.planner.control.stop_distance_m + v * m.config.planner.control.stop_zone_time_s +
+                        v * v / (2.0 * m.config.planner.limits.max_accel);
+    if (m.way_blocked) {
+      const Vec2 along = norm(u_h.linear()) > 1e-3 ? u_h.linear() : proposed.linear();
+      m.way_blocked = norm(along) > 1e-3 && m.clearance.sweep_unmapped(map_T_base, along, DirectionFrame::base, zone).hit;
+    } else if (norm(proposed.linear()) > 1e-3) {
+      const SweepResult lane = m.clearance.sweep_unmapped(map_T_base, proposed.linear(), DirectionFrame::base, zone);
+      m.way_blocked = lane.hit && m.clearance.unmapped_age(lane.obstacle_point, 0.15) < kAppearedS;
+    }
+  } else {
+    m.way_blocked = false;
+  }
+  if (m.way_blocked) {
+    // The whole command: turning in place swung the lane off the person, and the base then
+    // crept round them.
+    proposed = Twist2{};
+    out.active_constraint = ActiveConstraint::stop_zone;
+    if (is_ok(status)) status = Status::way_blocked;
   }
 
   // 6. The safety layer has the last word: stop distance, decelerating stops, limits.

@@ -117,6 +117,44 @@ TEST(LocalClearanceMap, LaserHitsAppearDecayAndAreClearedByLaterBeams) {
   EXPECT_TRUE(local.clearance(p).beyond_range);
 }
 
+TEST(LocalClearanceMap, UnmappedSweepSeesOnlyWhatTheMapLacksAndOnlyWhileSeen) {
+  // The same wall, once unknown to the prior (a person standing there) and once in it.
+  Room room;
+  const SensorLayout layout = pepper_sensor_layout();
+  const Footprint fp;
+  const Pose2 p{0.0, 0.0, 0.0};
+  LocalClearanceMap unknown_wall, known_wall;
+  unknown_wall.configure(no_sonar(), fp, layout, &room.prior);
+  known_wall.configure(no_sonar(), fp, layout, &room.world);
+  for (double t = 0.1; t < 1.05; t += 0.15) {
+    ASSERT_EQ(unknown_wall.update(t, p, simulate(room.world, layout, p, t)), Status::ok);
+    ASSERT_EQ(known_wall.update(t, p, simulate(room.world, layout, p, t)), Status::ok);
+  }
+  // Unknown to the map: in the lane ahead, at the clearance's distance, and seen for ~0.9 s.
+  const SweepResult lane = unknown_wall.sweep_unmapped(p, {1.0, 0.0}, DirectionFrame::base, 1.5);
+  ASSERT_TRUE(lane.hit);
+  EXPECT_NEAR(lane.distance, unknown_wall.sweep(p, {1.0, 0.0}, DirectionFrame::base, 1.5).distance, 1e-9);
+  EXPECT_GT(unknown_wall.unmapped_cells(), 5);
+  EXPECT_NEAR(unknown_wall.unmapped_age(lane.obstacle_point, 0.15), 0.9, 0.01);
+  EXPECT_FALSE(unknown_wall.sweep_unmapped(p, {1.0, 0.0}, DirectionFrame::base, 0.5).hit) << "beyond the zone";
+  EXPECT_FALSE(unknown_wall.sweep_unmapped(p, {-1.0, 0.0}, DirectionFrame::base, 1.5).hit);
+  // In the map: the clearance sees it, the unmapped lane does not (no stop for mapped walls).
+  EXPECT_TRUE(known_wall.sweep(p, {1.0, 0.0}, DirectionFrame::base, 1.5).hit);
+  EXPECT_FALSE(known_wall.sweep_unmapped(p, {1.0, 0.0}, DirectionFrame::base, 1.5).hit);
+  EXPECT_EQ(known_wall.unmapped_cells(), 0);
+  EXPECT_EQ(known_wall.unmapped_age(lane.obstacle_point, 0.15), 0.0);
+  // Not seen any more (no frames): the clearance keeps it for hit_lifetime_s, the unmapped
+  // lane only for unmapped_recent_s.
+  ASSERT_EQ(unknown_wall.update(1.0 + 0.9 * no_sonar().unmapped_recent_s, p, SensorFrame{}), Status::ok);
+  EXPECT_TRUE(unknown_wall.sweep_unmapped(p, {1.0, 0.0}, DirectionFrame::base, 1.5).hit);
+  ASSERT_EQ(unknown_wall.update(1.0 + 1.1 * no_sonar().unmapped_recent_s, p, SensorFrame{}), Status::ok);
+  EXPECT_FALSE(unknown_wall.sweep_unmapped(p, {1.0, 0.0}, DirectionFrame::base, 1.5).hit);
+  EXPECT_TRUE(unknown_wall.sweep(p, {1.0, 0.0}, DirectionFrame::base, 1.5).hit);
+  // Seen again after it decayed: its age starts afresh.
+  ASSERT_EQ(unknown_wall.update(3.5, p, simulate(room.world, layout, p, 3.5)), Status::ok);
+  EXPECT_NEAR(unknown_wall.unmapped_age(lane.obstacle_point, 0.15), 0.0, 1e-9);
+}
+
 // Obstacle cells of the window whose centre has this x (a wall column).
 int column_cells(const LocalClearanceMap& m, double x_centre) {
   int n = 0;

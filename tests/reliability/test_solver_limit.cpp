@@ -29,11 +29,11 @@ std::unique_ptr<Controller> slsqp_one_evaluation(const bench::ControllerSetup& s
 }
 }  // namespace
 
-// With SLSQP limited to one evaluation the projection fallback drives past the chair; in some
-// runs (planner-thread timing) the base touches the chair's corner: the sparse lasers (15
-// beams per 60 deg, blind from 30 to 70 deg) under-sample it and the fallback guards only the
-// nearest point. A real safety finding, kept as issue 10's open gate: disabled, not deleted.
-TEST(SolverLimit, DISABLED_OneEvaluationFallsBackSafelyPastTheChair) {
+// With SLSQP limited to one evaluation the projection fallback drives toward the chair: no
+// contact, every limit kept. (It used to touch the chair's corner in some runs: the sparse
+// lasers, 15 beams per 60 deg and blind from 30 to 70 deg, under-sample it and the fallback
+// guards only the nearest point. With the stop zone ahead of the base, 8 runs kept 0.23-0.35 m.)
+TEST(SolverLimit, OneEvaluationFallsBackSafelyPastTheChair) {
   const auto real_time_start = [](ProbeController& p) { p.pace_until_planner_ready(0.02, 20.0); };
   const ProbedRun r = run_probed(suite_scenario("care_home_chair"), "", real_time_start, slsqp_one_evaluation);
   int blended = 0, projected = 0, safe_stops = 0, over_budget = 0;

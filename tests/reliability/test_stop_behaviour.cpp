@@ -125,12 +125,10 @@ const auto real_time_start = [](ProbeController& p) { p.pace_until_planner_ready
 
 }  // namespace
 
-// Issue 10's stop gate (stop starts <= 0.3 s, holds, resumes <= 0.6 s). It fails today: the
-// blend has no stop zone ahead of the footprint, only the 0.10 m stop distance and the
-// direction rule toward the single nearest point, so in a 1.85 m corridor the robot crawls
-// on instead of stopping (see the issue's note). Disabled, not deleted: run it with
-// --gtest_also_run_disabled_tests to measure progress.
-TEST(StopBehaviour, DISABLED_PersonSteppingInStopsHoldsAndResumes) {
+// Issue 10's stop gate: the stop starts <= 0.3 s after the person steps into the lane, holds
+// (no creeping, no squeezing round them) while they stand there, and the robot moves again
+// <= 0.6 s after they have left. The shared controller's stop zone does it (see step()).
+TEST(StopBehaviour, PersonSteppingInStopsHoldsAndResumes) {
   const ProbedRun r = run_probed(suite_scenario("stop_person_steps_in"), "blend", real_time_start);
   const StopFigures f = measure(r);
   if (std::getenv("WALKMATE_RELIABILITY_TRACE") != nullptr) {

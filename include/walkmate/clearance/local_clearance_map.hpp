@@ -33,6 +33,13 @@ struct LocalClearanceConfig {
   bool unknown_is_obstacle = true; ///< unknown prior cells (and outside the prior) block, default true
   double field_max_distance_m = 2.0; ///< distance field saturation (m), default 2
   double query_range_m = 1.5;    ///< exact clearance range (m), default 1.5 (beyond: lower bound)
+  /// Laser hits closer than this (per axis) to a prior obstacle count as that obstacle, not as
+  /// an unmapped one (localisation error, walls drawn thinner than they are), default 0.1 m.
+  double unmapped_prior_gap_m = 0.1;
+  /// An unmapped hit stops the base only while it is this recent (s), default 0.3 (two laser
+  /// frames): the stop acts on what the lasers see now, so it lifts as soon as the way is
+  /// clear; the clearance keeps every hit for hit_lifetime_s.
+  double unmapped_recent_s = 0.3;
 };
 
 /// Empty when usable; else "local_clearance.<key> = value: rule". The window must hold the
@@ -60,6 +67,21 @@ class LocalClearanceMap {
   bool in_collision(const Pose2& map_T_base) const noexcept;
   /// max_distance_m is capped at what the window holds (size_m / 2 - footprint radius).
   SweepResult sweep(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame, double max_distance_m) const noexcept;
+  /// The same sweep against the unmapped obstacles only: laser hits at most unmapped_recent_s
+  /// old that are not a prior obstacle and lie farther than unmapped_prior_gap_m from one (a
+  /// person, a chair).
+  /// The stop zone ahead of the base asks it: the mapped walls are the planner's and the
+  /// blend's business, something new standing in the way is the stop's.
+  SweepResult sweep_unmapped(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame,
+                             double max_distance_m) const noexcept;
+  /// How long (s) the unmapped obstacle around a map point has been seen: the oldest first
+  /// sighting among the live laser hits (not prior obstacles) within radius_m, continuously
+  /// held since (a hit is held while re-seen within hit_lifetime_s and not passed through by
+  /// a beam). 0 when there is none. A person stepping in is seconds younger than a chair seen
+  /// from afar. Allocation-free.
+  double unmapped_age(Vec2 map_point, double radius_m) const noexcept;
+  /// Window cells holding an unmapped obstacle after the last update.
+  int unmapped_cells() const noexcept { return unmapped_count_; }
   double distance(Vec2 map_point) const noexcept { return field_.distance(map_point); }
   double distance_and_gradient(Vec2 map_point, Vec2& gradient) const noexcept {
     return field_.distance_and_gradient(map_point, gradient);
@@ -106,9 +128,12 @@ class LocalClearanceMap {
   Vec2 origin_;
   double now_ = 0.0;
   int live_count_ = 0;
+  int unmapped_count_ = 0;
+  std::vector<std::uint8_t> unmapped_mask_;  // window cells, as mask_: unmapped laser hits only
   std::vector<double> hit_time_;     // per slot: stamp of the live hit, or -inf
   std::vector<std::int64_t> hit_key_;// per slot: which global cell the slot holds
   std::vector<std::uint8_t> hit_laser_;// per slot: a laser beam (not only a sonar / bumper) marked it
+  std::vector<double> first_seen_;   // per slot: stamp of the first hit since the cell was last free
   std::vector<std::uint8_t> mask_;   // window cells, row-major, row 0 = min y
   std::vector<double> last_laser_stamp_, last_sonar_stamp_;
   double last_contact_stamp_ = 0.0;

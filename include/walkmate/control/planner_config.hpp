@@ -13,6 +13,12 @@ struct ControlLoopConfig {
   double rate_hz = 50.0;            ///< Pepper's ALMotion cycle
   double stop_distance_m = 0.10;    ///< ALMotion's tangential security distance default
   double horizon_s = 0.6;           ///< clearance prediction horizon of the blend
+  /// Stop zone ahead of the base (after Nav2's collision monitor): the lane the footprint sweeps
+  /// along the motion, stop_distance + v * stop_zone_time_s + v^2 / (2 max_accel) long at the
+  /// wanted speed v. Something the map does not hold (a person stepping in, a chair) inside it
+  /// stops the base until the lane is clear. 0 switches the zone off. Default 3.5 s: about
+  /// 1 m at the trial's walking speed.
+  double stop_zone_time_s = 3.5;
 };
 
 struct PlannerConfig {

@@ -29,6 +29,7 @@ enum class ActiveConstraint : std::uint8_t {
   backward,           ///< backward motion is switched off
   lateral,            ///< lateral motion is replaced by turning
   stop,               ///< the command is a (decelerating) stop
+  stop_zone,          ///< an unmapped obstacle in the lane ahead: a (decelerating) stop
 };
 const char* to_string(ActiveConstraint c) noexcept;
 

@@ -37,6 +37,7 @@ enum class Status : std::int16_t {
   obstacle_too_close = -202,    ///< Clearance is below the stop distance in the way of motion.
   thermal_stop = -203,          ///< A leg joint reached its temperature limit: motion forbidden.
   collision_predicted = -204,   ///< Every admissible command leads into contact: stopping.
+  way_blocked = -205,           ///< Something the map does not hold stands in the stop zone ahead: stopped until it clears.
 
   // --- perception (-3xx) -----------------------------------------------------------------------
   perception_no_map = -301,     ///< Neither a prior map nor any sensor data is available.
