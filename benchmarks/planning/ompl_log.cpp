@@ -1,10 +1,12 @@
 #include "ompl_log.hpp"
 
 #include <fstream>
+#include <sstream>
 
 #include <unistd.h>
 
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/config.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Time.h>
@@ -48,9 +50,20 @@ bool write_ompl_log(const std::string& path, const std::string& experiment, doub
     pe.runs = p.runs;
     e.planners.push_back(pe);
   }
+  std::ostringstream text;
+  if (!bench.saveResultsToStream(text)) return false;
+  // Debian's OMPL 1.5.2 is built with an empty OMPL_VERSION, so the writer's first line reads
+  // "OMPL version " and Planner Arena would show the version as "version": put the number in.
+  std::string log = text.str();
+  const std::string first = "OMPL version \n";
+  if (log.compare(0, first.size(), first) == 0) {
+    log.replace(0, first.size(), "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                                     std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + "\n");
+  }
   std::ofstream out(path);
   if (!out) return false;
-  return bench.saveResultsToStream(out) && static_cast<bool>(out);
+  out << log;
+  return static_cast<bool>(out);
 }
 
 }  // namespace walkmate::bench
