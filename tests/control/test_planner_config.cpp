@@ -26,6 +26,7 @@ TEST(PlannerConfig, TheShippedExampleLoadsWithTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(c.limits.max_speed, 0.35);
   EXPECT_DOUBLE_EQ(c.limits.max_accel, 0.3);
   EXPECT_DOUBLE_EQ(c.control.rate_hz, 50.0);
+  EXPECT_DOUBLE_EQ(c.control.stop_zone_time_s, d.control.stop_zone_time_s);
   EXPECT_NE(c.patient_profile.find("config/patients/example.yaml"), std::string::npos) << c.patient_profile;
   EXPECT_NE(c.sensor_layout.find("config/pepper_sensors.yaml"), std::string::npos) << c.sensor_layout;
 }
@@ -52,6 +53,8 @@ TEST(PlannerConfig, OutOfRangeValueIsNamed) {
   EXPECT_NE(e.find("limits.max_speed = '0.8'"), std::string::npos) << e;
   EXPECT_NE(e.find("[0.01, 0.55]"), std::string::npos) << e;
   EXPECT_NE(error_of("sensor_layout: [a, b]\n").find("expected text"), std::string::npos);
+  EXPECT_NE(error_of("control: {stop_zone_time_s: -1}\n").find("control.stop_zone_time_s = '-1'"), std::string::npos)
+      << error_of("control: {stop_zone_time_s: -1}\n");
 }
 
 TEST(PlannerConfig, InvalidComplianceIsNamed) {

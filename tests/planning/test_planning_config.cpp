@@ -26,6 +26,11 @@ TEST(PlanningConfig, CheckNamesTheKeyAndValue) {
   c = PlanningConfig{};
   c.route_points_ahead = 0;
   EXPECT_NE(check(c).find("planning.route_points_ahead = 0"), std::string::npos);
+  c = PlanningConfig{};
+  c.travel_yaw_offset = 1.0;  // only forward (0) or reversed (pi) driving
+  EXPECT_NE(check(c).find("planning.travel_yaw_offset = 1"), std::string::npos) << check(c);
+  c.travel_yaw_offset = kPi;
+  EXPECT_EQ(check(c), "");
 }
 
 }  // namespace walkmate
