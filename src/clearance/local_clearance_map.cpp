@@ -363,9 +363,14 @@ bool LocalClearanceMap::in_collision(const Pose2& map_T_base) const noexcept {
 
 SweepResult LocalClearanceMap::sweep(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame,
                                      double max_distance_m) const noexcept {
+  return sweep_over(mask_, map_T_base, direction, frame, max_distance_m);
+}
+
+SweepResult LocalClearanceMap::sweep_over(const std::vector<std::uint8_t>& mask, const Pose2& map_T_base, Vec2 direction,
+                                          DirectionFrame frame, double max_distance_m) const noexcept {
   if (!configured_ || !is_finite(map_T_base) || !is_finite(direction)) return SweepResult{};
   const double cap = 0.5 * config_.size_m - footprint_.circumscribed_radius() - res_;
-  const clearance_detail::CellMask m{mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
+  const clearance_detail::CellMask m{mask.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
   return clearance_detail::query_sweep(m, footprint_, map_T_base, direction, frame, std::min(max_distance_m, cap));
 }
 
@@ -387,10 +392,7 @@ double LocalClearanceMap::unmapped_age(Vec2 p, double radius_m) const noexcept {
 
 SweepResult LocalClearanceMap::sweep_unmapped(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame,
                                               double max_distance_m) const noexcept {
-  if (!configured_ || !is_finite(map_T_base) || !is_finite(direction)) return SweepResult{};
-  const double cap = 0.5 * config_.size_m - footprint_.circumscribed_radius() - res_;
-  const clearance_detail::CellMask m{unmapped_mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
-  return clearance_detail::query_sweep(m, footprint_, map_T_base, direction, frame, std::min(max_distance_m, cap));
+  return sweep_over(unmapped_mask_, map_T_base, direction, frame, max_distance_m);
 }
 
 }  // namespace walkmate

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+
+#include "planning/open_list.hpp"
 
 namespace walkmate {
 namespace {
@@ -50,8 +51,7 @@ GridSearch::GridSearch(const OccupancyGrid& grid, const DistanceField& field, do
     while (!stack.empty()) {
       const std::size_t i = stack.back();
       stack.pop_back();
-      const int c = static_cast<int>(i % static_cast<std::size_t>(width_));
-      const int r = static_cast<int>(i / static_cast<std::size_t>(width_));
+      const int c = col_of(i), r = row_of(i);
       for (int k = 0; k < 8; ++k) {
         const int cc = c + kDc[k], rr = r + kDr[k];
         if (!traversable(cc, rr)) continue;
@@ -124,6 +124,12 @@ bool GridSearch::line_of_sight(Vec2 a, Vec2 b) const noexcept {
   return true;
 }
 
+bool GridSearch::connected_cells(Vec2 start, Vec2 goal, int& sc, int& sr, int& gc, int& gr) const noexcept {
+  if (!grid_.world_to_cell(start, sc, sr) || !grid_.world_to_cell(goal, gc, gr)) return false;
+  if (!traversable(sc, sr) || !traversable(gc, gr)) return false;
+  return components_[index(sc, sr)] == components_[index(gc, gr)];
+}
+
 std::uint32_t GridSearch::begin_query() const {
   const std::size_t n = mask_.size();
   if (g_.size() != n) {
@@ -143,9 +149,7 @@ std::uint32_t GridSearch::begin_query() const {
 GridPath GridSearch::search(Vec2 start, Vec2 goal, double centre_weight, double centre_distance) const {
   GridPath out;
   int sc = 0, sr = 0, gc = 0, gr = 0;
-  if (!grid_.world_to_cell(start, sc, sr) || !grid_.world_to_cell(goal, gc, gr)) return out;
-  if (!traversable(sc, sr) || !traversable(gc, gr)) return out;
-  if (components_[index(sc, sr)] != components_[index(gc, gr)]) return out;
+  if (!connected_cells(start, goal, sc, sr, gc, gr)) return out;
 
   const double res = grid_.resolution();
   // Octile distance, inflated by 0.1 %: breaks the many ties between equal-cost cells towards
@@ -157,36 +161,21 @@ GridPath GridSearch::search(Vec2 start, Vec2 goal, double centre_weight, double 
   const std::uint32_t q = begin_query(), closed = q + 1;
   const auto g = [&](std::size_t i) { return stamp_[i] >= q ? g_[i] : std::numeric_limits<double>::infinity(); };
   // A cell is expanded at most once; with the slightly inflated heuristic that may keep a path
-  // up to 0.1 % longer. 8-byte heap entries (f as float: a tie broken the other way costs nothing measurable).
-  struct Entry {
-    float f;
-    std::uint32_t i;
-    bool operator>(const Entry& o) const noexcept { return f > o.f; }
-  };
-  std::vector<Entry> heap;
-  heap.reserve(4096);
-  const auto push = [&](float f, std::size_t i) {
-    heap.push_back({f, static_cast<std::uint32_t>(i)});
-    std::push_heap(heap.begin(), heap.end(), std::greater<>{});
-  };
+  // up to 0.1 % longer. f as float: a tie broken the other way costs nothing measurable.
+  planning_detail::OpenList<float> frontier(4096);
   const std::size_t s = index(sc, sr), t = index(gc, gr);
   g_[s] = 0.0, parent_[s] = -1, stamp_[s] = q;
-  push(static_cast<float>(octile(sc, sr)), s);
+  frontier.push(octile(sc, sr), s);
   const double step_cost[8] = {res, res, res, res, res * std::sqrt(2.0), res * std::sqrt(2.0),
                                res * std::sqrt(2.0), res * std::sqrt(2.0)};
   const std::ptrdiff_t w = width_;
   const std::ptrdiff_t offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
   const std::uint8_t* mask = mask_.data();
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
-    const std::size_t i = heap.back().i;
-    heap.pop_back();
-    if (stamp_[i] == closed) continue;  // stale entry
-    stamp_[i] = closed;
+  std::size_t i = 0;
+  while (frontier.pop_open(stamp_, closed, i)) {
     ++out.expanded;
     if (i == t) break;
-    const int c = static_cast<int>(i % static_cast<std::size_t>(width_));
-    const int r = static_cast<int>(i / static_cast<std::size_t>(width_));
+    const int c = col_of(i), r = row_of(i);
     // Away from the border every neighbour index is valid: plain mask lookups.
     const bool interior = c > 0 && r > 0 && c + 1 < width_ && r + 1 < height_;
     const auto open_at = [&](int k) {
@@ -214,7 +203,7 @@ GridPath GridSearch::search(Vec2 start, Vec2 goal, double centre_weight, double 
       if (ng + 1e-9 < g(j)) {
         g_[j] = ng, stamp_[j] = q;
         parent_[j] = static_cast<std::int32_t>(i);
-        push(static_cast<float>(ng + octile(c + kDc[k], r + kDr[k])), j);
+        frontier.push(ng + octile(c + kDc[k], r + kDr[k]), j);
       }
     }
   }
@@ -226,8 +215,8 @@ GridPath GridSearch::search(Vec2 start, Vec2 goal, double centre_weight, double 
 void GridSearch::finish(std::size_t s, std::size_t t, GridPath& out) const {
   // Parents may be several cells away along a row, column or diagonal (jump point search):
   // each link is walked cell by cell, so `points` is always the 8-connected cell path.
-  const auto col = [&](std::size_t i) { return static_cast<int>(i % static_cast<std::size_t>(width_)); };
-  const auto row = [&](std::size_t i) { return static_cast<int>(i / static_cast<std::size_t>(width_)); };
+  const auto col = [&](std::size_t i) { return col_of(i); };
+  const auto row = [&](std::size_t i) { return row_of(i); };
   for (std::size_t i = t; i != s; i = static_cast<std::size_t>(parent_[i])) {
     const std::size_t p = static_cast<std::size_t>(parent_[i]);
     const int dc = (col(p) > col(i)) - (col(p) < col(i)), dr = (row(p) > row(i)) - (row(p) < row(i));

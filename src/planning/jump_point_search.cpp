@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "planning/open_list.hpp"
 #include "walkmate/planning/grid_search.hpp"
 
 namespace walkmate {
@@ -17,9 +18,7 @@ namespace walkmate {
 GridPath GridSearch::jump_point_search(Vec2 start, Vec2 goal) const {
   GridPath out;
   int sc = 0, sr = 0, gc = 0, gr = 0;
-  if (!grid_.world_to_cell(start, sc, sr) || !grid_.world_to_cell(goal, gc, gr)) return out;
-  if (!traversable(sc, sr) || !traversable(gc, gr)) return out;
-  if (components_[index(sc, sr)] != components_[index(gc, gr)]) return out;
+  if (!connected_cells(start, goal, sc, sr, gc, gr)) return out;
 
   const double res = grid_.resolution();
   const double diagonal = std::sqrt(2.0);
@@ -63,28 +62,17 @@ GridPath GridSearch::jump_point_search(Vec2 start, Vec2 goal) const {
 
   const std::uint32_t q = begin_query(), closed = q + 1;
   const auto g = [&](std::size_t i) { return stamp_[i] >= q ? g_[i] : std::numeric_limits<double>::infinity(); };
-  struct Entry {
-    double f;
-    std::uint32_t i;
-    bool operator>(const Entry& o) const noexcept { return f > o.f; }
-  };
-  std::vector<Entry> heap;
-  heap.reserve(256);
+  planning_detail::OpenList<double> frontier(256);
   const std::size_t s = index(sc, sr), t = index(gc, gr);
   g_[s] = 0.0, parent_[s] = -1, stamp_[s] = q;
-  heap.push_back({octile(gc - sc, gr - sr), static_cast<std::uint32_t>(s)});
+  frontier.push(octile(gc - sc, gr - sr), s);
 
   int dirs[8][2];
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
-    const std::size_t i = heap.back().i;
-    heap.pop_back();
-    if (stamp_[i] == closed) continue;  // stale entry
-    stamp_[i] = closed;
+  std::size_t i = 0;
+  while (frontier.pop_open(stamp_, closed, i)) {
     ++out.expanded;
     if (i == t) break;
-    const int c = static_cast<int>(i % static_cast<std::size_t>(width_));
-    const int r = static_cast<int>(i / static_cast<std::size_t>(width_));
+    const int c = col_of(i), r = row_of(i);
     // Pruned successor directions given the direction of arrival.
     int nd = 0;
     const auto add = [&](int dc, int dr) { dirs[nd][0] = dc, dirs[nd][1] = dr, ++nd; };
@@ -95,8 +83,7 @@ GridPath GridSearch::jump_point_search(Vec2 start, Vec2 goal) const {
             add(dc, dr);
     } else {
       const std::size_t p = static_cast<std::size_t>(parent_[i]);
-      const int pc = static_cast<int>(p % static_cast<std::size_t>(width_));
-      const int pr = static_cast<int>(p / static_cast<std::size_t>(width_));
+      const int pc = col_of(p), pr = row_of(p);
       const int dc = (c > pc) - (c < pc), dr = (r > pr) - (r < pr);
       if (dc != 0 && dr != 0) {
         const bool along_r = open(c, r + dr), along_c = open(c + dc, r);
@@ -135,8 +122,7 @@ GridPath GridSearch::jump_point_search(Vec2 start, Vec2 goal) const {
       if (ng + 1e-9 < g(j)) {
         g_[j] = ng, stamp_[j] = q;
         parent_[j] = static_cast<std::int32_t>(i);
-        heap.push_back({ng + octile(gc - jc, gr - jr), static_cast<std::uint32_t>(j)});
-        std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+        frontier.push(ng + octile(gc - jc, gr - jr), j);
       }
     }
   }

@@ -110,6 +110,8 @@ class LocalClearanceMap {
   void mark_hit(Vec2 map_point, double stamp, bool laser) noexcept;
   bool prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept;
   void clear_ray(Vec2 from, Vec2 to) noexcept;
+  SweepResult sweep_over(const std::vector<std::uint8_t>& mask, const Pose2& map_T_base, Vec2 direction,
+                         DirectionFrame frame, double max_distance_m) const noexcept;
   std::size_t slot_of(std::int64_t gx, std::int64_t gy) const noexcept;
   bool prior_obstacle(Vec2 map_point) const noexcept;
 

@@ -68,10 +68,14 @@ class GridSearch {
   std::size_t traversable_count() const noexcept { return traversable_count_; }
 
  private:
+  int col_of(std::size_t i) const noexcept { return static_cast<int>(i % static_cast<std::size_t>(width_)); }
+  int row_of(std::size_t i) const noexcept { return static_cast<int>(i / static_cast<std::size_t>(width_)); }
   std::size_t index(int col, int row) const noexcept {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(col);
   }
 
+  // The cells of start and goal, when both are traversable and in one component.
+  bool connected_cells(Vec2 start, Vec2 goal, int& sc, int& sr, int& gc, int& gr) const noexcept;
   std::uint32_t begin_query() const;                        // the query's "reached" stamp
   void finish(std::size_t s, std::size_t t, GridPath& out) const;  // parents -> points, smoothed
 
