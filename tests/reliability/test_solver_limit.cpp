@@ -32,7 +32,8 @@ std::unique_ptr<Controller> slsqp_one_evaluation(const bench::ControllerSetup& s
 // With SLSQP limited to one evaluation the projection fallback drives toward the chair: no
 // contact, every limit kept. (It used to touch the chair's corner in some runs: the sparse
 // lasers, 15 beams per 60 deg and blind from 30 to 70 deg, under-sample it and the fallback
-// guards only the nearest point. With the stop zone ahead of the base, 8 runs kept 0.23-0.35 m.)
+// guards only the nearest point. Since the stop zone ahead of the base, repeated runs keep
+// 0.15-0.49 m; with one evaluation the base does not get past the chair in 100 s, safely.)
 TEST(SolverLimit, OneEvaluationFallsBackSafelyPastTheChair) {
   const auto real_time_start = [](ProbeController& p) { p.pace_until_planner_ready(0.02, 20.0); };
   const ProbedRun r = run_probed(suite_scenario("care_home_chair"), "", real_time_start, slsqp_one_evaluation);
