@@ -2,82 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
+#include "session/svg_drawing.hpp"
+
 namespace walkmate::bench {
 
-namespace {
-
-struct View {
-  double x0, y0, x1, y1, scale;  // map-frame box and pixels per metre
-  double px(double x) const { return (x - x0) * scale; }
-  double py(double y) const { return (y1 - y) * scale; }  // SVG y grows downward
-};
-
-// printf-style, checked at the call sites by the format attribute.
-std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* f, ...) {
-  char buf[256];
-  va_list ap;
-  va_start(ap, f);
-  std::vsnprintf(buf, sizeof buf, f, ap);
-  va_end(ap);
-  return buf;
-}
-
-// R_c from 1 (green) to 0 (red), through yellow.
-std::string compliance_colour(double rc) {
-  rc = std::clamp(rc, 0.0, 1.0);
-  const int r = static_cast<int>(std::lround(255.0 * std::min(1.0, 2.0 * (1.0 - rc))));
-  const int g = static_cast<int>(std::lround(200.0 * std::min(1.0, 2.0 * rc)));
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x30", r, g);
-  return buf;
-}
-
-void map_layer(std::string& out, const OccupancyGrid& grid, const View& v) {
-  // Cells of the view, merged into horizontal runs per grid row (the map may be rotated, so runs
-  // are drawn as polygons through the grid transform).
-  const double res = grid.resolution();
-  int c_lo = grid.width(), c_hi = -1, r_lo = grid.height(), r_hi = -1;
-  const Vec2 corners[] = {{v.x0, v.y0}, {v.x1, v.y0}, {v.x1, v.y1}, {v.x0, v.y1}};
-  for (const Vec2& c : corners) {
-    const Vec2 g = grid.map_T_grid().inverse_transform(c);
-    c_lo = std::min(c_lo, static_cast<int>(std::floor(g.x / res)));
-    c_hi = std::max(c_hi, static_cast<int>(std::floor(g.x / res)));
-    r_lo = std::min(r_lo, static_cast<int>(std::floor(g.y / res)));
-    r_hi = std::max(r_hi, static_cast<int>(std::floor(g.y / res)));
-  }
-  c_lo = std::max(c_lo, 0), r_lo = std::max(r_lo, 0);
-  c_hi = std::min(c_hi, grid.width() - 1), r_hi = std::min(r_hi, grid.height() - 1);
-  const char* fill[] = {"#ffffff", "#202020", "#b8b8c0"};
-  out += "<g stroke='none'>\n";
-  for (int row = r_lo; row <= r_hi; ++row) {
-    int col = c_lo;
-    while (col <= c_hi) {
-      const Cell c = grid.at(col, row);
-      int end = col;
-      while (end + 1 <= c_hi && grid.at(end + 1, row) == c) ++end;
-      if (c != Cell::free) {
-        const Pose2& T = grid.map_T_grid();
-        const Vec2 p[] = {T.transform({col * res, row * res}), T.transform({(end + 1) * res, row * res}),
-                          T.transform({(end + 1) * res, (row + 1) * res}), T.transform({col * res, (row + 1) * res})};
-        out += "<polygon fill='";
-        out += fill[static_cast<int>(c)];
-        out += "' points='";
-        for (const Vec2& q : p) out += fmt("%.2f,%.2f ", v.px(q.x), v.py(q.y));
-        out += "'/>\n";
-      }
-      col = end + 1;
-    }
-  }
-  out += "</g>\n";
-}
-
-}  // namespace
+using svg::compliance_colour;
+using svg::fmt;
 
 std::string run_svg(const sim::Simulation& simulation, const sim::RunLog& log, const RunMetrics& m,
                     const std::string& title) {
@@ -95,14 +29,14 @@ std::string run_svg(const sim::Simulation& simulation, const sim::RunLog& log, c
   x0 -= margin, y0 -= margin, x1 += margin, y1 += margin;
   const double span = std::max(x1 - x0, y1 - y0);
   const double scale = std::clamp(1000.0 / span, 5.0, 60.0);
-  const View v{x0, y0, x1, y1, scale};
+  const svg::View v{x0, y0, x1, y1, scale};
   const double W = (x1 - x0) * scale, H = (y1 - y0) * scale;
 
   std::string out;
   out += fmt("<svg xmlns='http://www.w3.org/2000/svg' width='%.0f' height='%.0f' ", W, H + 60.0);
   out += fmt("viewBox='0 0 %.0f %.0f'>\n", W, H + 60.0);
   out += "<rect width='100%' height='100%' fill='#ffffff'/>\n";
-  map_layer(out, simulation.world().grid(), v);
+  svg::map_layer(out, simulation.world().grid(), v, svg::MapStyle{"#202020", "#b8b8c0", 2});
   // Scenario obstacles (not in the robot's map): orange.
   for (const auto& b : simulation.world().boxes()) {
     out += "<polygon fill='#ff9900' stroke='#aa5500' points='";

@@ -3,26 +3,19 @@
 // legend and the headline numbers on the right. Plain SVG 1.1 so any browser opens it.
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <vector>
 
+#include "session/svg_drawing.hpp"
 #include "walkmate/session/session_report.hpp"
 
 namespace walkmate::session {
 
 namespace {
 
-// printf-style, checked at the call sites by the format attribute.
-std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* f, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, f);
-  std::vsnprintf(buf, sizeof buf, f, ap);
-  va_end(ap);
-  return buf;
-}
+using svg::compliance_colour;
+using svg::fmt;
+using svg::View;
 
 std::string xml_escape(const std::string& s) {
   std::string o;
@@ -55,24 +48,10 @@ int compliance_step(double rc) {
   return static_cast<int>(std::lround(std::clamp(rc, 0.0, 1.0) * 10.0));
 }
 
-// R_c from 1 (green) through yellow to 0 (red), as the benchmark's pictures colour it.
-std::string compliance_colour(double rc) {
-  rc = std::clamp(rc, 0.0, 1.0);
-  const int r = static_cast<int>(std::lround(230.0 * std::min(1.0, 2.0 * (1.0 - rc))));
-  const int g = static_cast<int>(std::lround(180.0 * std::min(1.0, 2.0 * rc)));
-  return fmt("#%02x%02x20", r, g);
-}
-
 std::string mmss(double s) {
   const long t = std::lround(std::max(0.0, s));
   return t >= 3600 ? fmt("%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60) : fmt("%ld:%02ld", t / 60, t % 60);
 }
-
-struct View {
-  double x0 = 0, y0 = 0, x1 = 1, y1 = 1, scale = 1, ox = 0, oy = 0;  // metres box, px/m, offset
-  double px(double x) const { return ox + (x - x0) * scale; }
-  double py(double y) const { return oy + (y1 - y) * scale; }  // SVG y grows downward
-};
 
 constexpr double kPlotW = 760, kPlotH = 600, kMargin = 20, kPanelW = 330;
 
@@ -102,41 +81,6 @@ View make_view(const SessionSummary& s, const OccupancyGrid* map) {
   return v;
 }
 
-void map_layer(std::string& out, const OccupancyGrid& grid, const View& v) {
-  // The cells under the view, merged into runs per grid row and drawn through the grid's
-  // transform (a map_server origin may be rotated).
-  const double res = grid.resolution();
-  int c_lo = grid.width(), c_hi = -1, r_lo = grid.height(), r_hi = -1;
-  for (Vec2 c : {Vec2{v.x0, v.y0}, Vec2{v.x1, v.y0}, Vec2{v.x1, v.y1}, Vec2{v.x0, v.y1}}) {
-    const Vec2 g = grid.map_T_grid().inverse_transform(c);
-    c_lo = std::min(c_lo, static_cast<int>(std::floor(g.x / res)));
-    c_hi = std::max(c_hi, static_cast<int>(std::floor(g.x / res)));
-    r_lo = std::min(r_lo, static_cast<int>(std::floor(g.y / res)));
-    r_hi = std::max(r_hi, static_cast<int>(std::floor(g.y / res)));
-  }
-  c_lo = std::max(c_lo, 0), r_lo = std::max(r_lo, 0);
-  c_hi = std::min(c_hi, grid.width() - 1), r_hi = std::min(r_hi, grid.height() - 1);
-  // crispEdges: adjacent runs must not show hairline seams between them.
-  out += "<g stroke='none' shape-rendering='crispEdges'>\n";
-  const Pose2& T = grid.map_T_grid();
-  for (int row = r_lo; row <= r_hi; ++row) {
-    int col = c_lo;
-    while (col <= c_hi) {
-      const Cell c = grid.at(col, row);
-      int end = col;
-      while (end + 1 <= c_hi && grid.at(end + 1, row) == c) ++end;
-      if (c != Cell::free) {
-        const Vec2 p[] = {T.transform({col * res, row * res}), T.transform({(end + 1) * res, row * res}),
-                          T.transform({(end + 1) * res, (row + 1) * res}), T.transform({col * res, (row + 1) * res})};
-        out += c == Cell::occupied ? "<polygon fill='#7a7a7a' points='" : "<polygon fill='#dcdcdc' points='";
-        for (const Vec2& q : p) out += fmt("%.1f,%.1f ", v.px(q.x), v.py(q.y));
-        out += "'/>\n";
-      }
-      col = end + 1;
-    }
-  }
-  out += "</g>\n";
-}
 
 void path_layer(std::string& out, const SessionSummary& s, const View& v) {
   if (s.path.size() < 2) return;
@@ -280,7 +224,7 @@ std::string session_svg_text(const SessionSummary& s, const OccupancyGrid* map, 
   out += fmt("<clipPath id='plot'><rect x='%.0f' y='%.0f' width='%.0f' height='%.0f'/></clipPath>\n", kMargin, kMargin,
              kPlotW, kPlotH);
   out += "<g clip-path='url(#plot)'>\n";
-  if (map) map_layer(out, *map, v);
+  if (map) svg::map_layer(out, *map, v, svg::MapStyle{});
   path_layer(out, s, v);
   marks_layer(out, s, v);
   out += "</g>\n";
