@@ -220,14 +220,18 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   }
 
   // The window's obstacles: prior cells plus undecayed live hits. Ring-buffer slots advance
-  // with the cell (no modulo per cell); an aligned prior is indexed directly.
-  int live = 0;
+  // with the cell (no modulo per cell); an aligned prior is indexed directly. The unmapped
+  // obstacles come along: recent laser hits away from every prior obstacle (sonar arcs and
+  // bumper hits mark too broadly to stop on).
+  const int gap = static_cast<int>(std::ceil(config_.unmapped_prior_gap_m / res_ - 1e-9));
+  int live = 0, unmapped = 0;
   const std::int64_t n = n_;
   const std::int64_t sx0 = ((gx0_ % n) + n) % n;
   for (int j = 0; j < n_; ++j) {
     const std::int64_t gy = gy0_ + j;
     const std::int64_t sy = ((gy % n) + n) % n;
     std::uint8_t* out = mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+    std::uint8_t* out_unmapped = unmapped_mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
     std::int64_t sx = sx0;
     for (int i = 0; i < n_; ++i) {
       const std::int64_t gx = gx0_ + i;
@@ -248,35 +252,23 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
         prior = prior_obstacle(origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_});
       }
       out[i] = (hit || prior) ? 1 : 0;
+      const bool new_to_map = hit && !prior && hit_laser_[s] != 0 && now - hit_time_[s] <= config_.unmapped_recent_s &&
+                              !near_prior_obstacle(gx, gy, gap);
+      out_unmapped[i] = new_to_map ? 1 : 0;
+      unmapped += new_to_map ? 1 : 0;
     }
   }
   live_count_ = live;
-  // Unmapped obstacles: laser hits away from every prior obstacle (sonar arcs and bumper hits
-  // mark too broadly to stop on).
-  const int gap = static_cast<int>(std::ceil(config_.unmapped_prior_gap_m / res_ - 1e-9));
-  int unmapped = 0;
-  for (int j = 0; j < n_; ++j) {
-    const std::int64_t gy = gy0_ + j;
-    const std::int64_t sy = ((gy % n) + n) % n;
-    std::uint8_t* out = unmapped_mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
-    const std::uint8_t* any = mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
-    for (int i = 0; i < n_; ++i) {
-      out[i] = 0;
-      if (any[i] == 0) continue;
-      const std::int64_t gx = gx0_ + i;
-      const auto s = static_cast<std::size_t>(sy * n + ((gx % n) + n) % n);
-      if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || now - hit_time_[s] > config_.unmapped_recent_s) continue;
-      bool near_prior = false;
-      for (int dj = -gap; dj <= gap && !near_prior; ++dj)
-        for (int di = -gap; di <= gap && !near_prior; ++di) near_prior = prior_obstacle_cell(gx + di, gy + dj);
-      if (near_prior) continue;
-      out[i] = 1;
-      ++unmapped;
-    }
-  }
   unmapped_count_ = unmapped;
   field_.rebuild_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
   return status;
+}
+
+bool LocalClearanceMap::near_prior_obstacle(std::int64_t gx, std::int64_t gy, int gap) const noexcept {
+  for (int dj = -gap; dj <= gap; ++dj)
+    for (int di = -gap; di <= gap; ++di)
+      if (prior_obstacle_cell(gx + di, gy + dj)) return true;
+  return false;
 }
 
 bool LocalClearanceMap::prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept {
@@ -300,11 +292,8 @@ void LocalClearanceMap::live_obstacles(LiveObstacles& out, double prior_gap_m) c
     const std::int64_t gx = gx0_ + i, gy = gy0_ + j;
     const std::size_t s = static_cast<std::size_t>((((gy % n) + n) % n) * n + (((gx % n) + n) % n));
     if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || now_ - hit_time_[s] > config_.hit_lifetime_s) return false;
-    if (prior_obstacle_cell(gx, gy)) return false;  // most live hits: the mapped walls themselves
-    for (int dj = -gap; dj <= gap; ++dj)
-      for (int di = -gap; di <= gap; ++di)
-        if (prior_obstacle_cell(gx + di, gy + dj)) return false;
-    return true;
+    // (most live hits are the mapped walls themselves)
+    return !near_prior_obstacle(gx, gy, gap);
   };
   // Two passes only when the window holds more than the capacity: count per Chebyshev ring
   // around the robot, keep the rings that fit. Row-major order either way, so the same set of

@@ -115,4 +115,13 @@ double ClearanceEstimate::estimate(double now, const Pose2& map_T_base, const Se
   return std::isfinite(d) ? d : 5.0;
 }
 
+double ClearanceEstimate::compliance(const ComplianceLaw& law, const StepInput& in, StepOutput& out) const noexcept {
+  Vec2 dir;
+  const double d = estimate(in.now, in.map_T_base.value, in.sensors, dir);
+  out.clearance_m = d;
+  out.obstacle_direction = dir;
+  out.compliance = law.value(d);
+  return out.compliance;
+}
+
 }  // namespace walkmate

@@ -39,12 +39,7 @@ Status FollowReactiveController::step(const StepInput& in, StepOutput& out) noex
     Twist2 u;
     status = follower_.step(in.now, in.map_T_base.value, in.sensors, in.person, u);
     out.intent = u;
-    Vec2 dir;
-    const double d = clearance_.estimate(in.now, in.map_T_base.value, in.sensors, dir);
-    const double rc = law_.value(d);
-    out.clearance_m = d;
-    out.obstacle_direction = dir;
-    out.compliance = rc;
+    const double rc = clearance_.compliance(law_, in, out);
     if (is_ok(status)) wanted = {u.vx * rc, u.vy * rc, u.omega * rc};
   }
   out.command = limit_command(wanted, previous_, config_.limits, dt);

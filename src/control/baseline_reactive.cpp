@@ -19,13 +19,7 @@ Status ReactiveController::step(const StepInput& in, StepOutput& out) noexcept {
     out.status = Status::input_stale_odometry;
     return out.status;
   }
-  Vec2 dir;
-  const double d = clearance_.estimate(in.now, in.map_T_base.value, in.sensors, dir);
-  const double rc = law_.value(d);
-  out.clearance_m = d;
-  out.obstacle_direction = dir;
-  out.compliance = rc;
-  return drive(in, out, rc);
+  return drive(in, out, clearance_.compliance(law_, in, out));
 }
 
 }  // namespace walkmate

@@ -109,6 +109,8 @@ class LocalClearanceMap {
  private:
   void mark_hit(Vec2 map_point, double stamp, bool laser) noexcept;
   bool prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept;
+  // A prior obstacle within `gap` cells (per axis) of the global cell, itself included.
+  bool near_prior_obstacle(std::int64_t gx, std::int64_t gy, int gap) const noexcept;
   void clear_ray(Vec2 from, Vec2 to) noexcept;
   SweepResult sweep_over(const std::vector<std::uint8_t>& mask, const Pose2& map_T_base, Vec2 direction,
                          DirectionFrame frame, double max_distance_m) const noexcept;

@@ -47,6 +47,9 @@ class ClearanceEstimate {
   void configure(const OccupancyGrid& prior_map, const BaselineConfig& config);
   /// d (m) and the unit direction toward the nearest obstacle (base frame).
   double estimate(double now, const Pose2& map_T_base, const SensorFrame& sensors, Vec2& direction) const noexcept;
+  /// The estimate at the step's pose through the compliance law: sets out.clearance_m,
+  /// out.obstacle_direction and out.compliance, and returns R_c(d).
+  double compliance(const ComplianceLaw& law, const StepInput& in, StepOutput& out) const noexcept;
 
  private:
   DistanceField field_;
