@@ -56,9 +56,13 @@ BlendConfig effective_blend(const SharedControllerConfig& c) {
 }
 
 // Pushed at the front shoulders, the base drives reversed: its paths face backwards.
+double travel_yaw_offset(const SharedControllerConfig& c) {
+  return c.mode != ControlMode::follow && c.patient.reversed ? kPi : 0.0;
+}
+
 PlanningConfig effective_planning(const SharedControllerConfig& c) {
   PlanningConfig p = c.planning;
-  p.travel_yaw_offset = c.mode != ControlMode::follow && c.patient.reversed ? kPi : 0.0;
+  p.travel_yaw_offset = travel_yaw_offset(c);
   return p;
 }
 
@@ -161,7 +165,7 @@ void SharedController::set_route(const std::vector<Vec2>& route) {
     const Vec2 to = i == 0 && route.size() > 1 ? route[1] : route[i];
     const Vec2 d = to - from;
     const double travel = squared_norm(d) > 0 ? std::atan2(d.y, d.x) : 0.0;
-    poses.push_back(Pose2{route[i].x, route[i].y, wrap_angle(travel + effective_planning(impl_->config).travel_yaw_offset)});
+    poses.push_back(Pose2{route[i].x, route[i].y, wrap_angle(travel + travel_yaw_offset(impl_->config))});
   }
   impl_->planner.set_route(std::move(poses));
 }

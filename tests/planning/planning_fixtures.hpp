@@ -1,14 +1,17 @@
 #pragma once
 // Shared loading for the planning tests: real maps with their distance fields, and the door
 // annotations of ut_gdc_3ne.
+#include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
+#include "walkmate/planning/corridor_planner.hpp"
 
 namespace walkmate::test {
 
@@ -44,6 +47,18 @@ inline std::vector<Door> load_doors() {
     doors.push_back(door);
   }
   return doors;
+}
+
+/// Waits (up to 10 s) until pred() holds, feeding the step's request like the 50 Hz loop would.
+template <class Pred>
+bool wait_for(CorridorPlanner& p, const PlanRequest& req, Pred pred) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < until) {
+    p.request(req);
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
 }
 
 /// Whether segment p0-p1 crosses segment q0-q1.

@@ -21,17 +21,6 @@ PlanningConfig config() {
   return c;
 }
 
-// Waits (up to 10 s) until pred() holds, feeding the step's request like the 50 Hz loop would.
-template <class Pred>
-bool wait_for(CorridorPlanner& p, const PlanRequest& req, Pred pred) {
-  const auto until = std::chrono::steady_clock::now() + 10s;
-  while (std::chrono::steady_clock::now() < until) {
-    p.request(req);
-    if (pred()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
 
 // Two traversable points 8-14 m apart in the same component of the map.
 void pick_pair(const test::LoadedMap& m, Vec2& a, Vec2& b) {
@@ -66,7 +55,7 @@ TEST(CorridorPlanner, RouteCorridorAndReplanAfterTheCorridorIsBlocked) {
   planner.start();
   const PlanRequest req{{a.x, a.y, 0.0}, {}, 0.0};
   Corridor c;
-  ASSERT_TRUE(wait_for(planner, req, [&] { return planner.latest(c); }));
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(c); }));
   EXPECT_EQ(c.status, Status::ok);
   EXPECT_EQ(planner.status(), Status::ok);
   EXPECT_LT(norm(c.points[0].pose.position() - a), 1e-9);
@@ -86,7 +75,7 @@ TEST(CorridorPlanner, RouteCorridorAndReplanAfterTheCorridorIsBlocked) {
   const std::uint64_t before = c.sequence;
   planner.set_map(blocked, field, block - Vec2{0.8, 0.8}, block + Vec2{0.8, 0.8});
   Corridor n;
-  ASSERT_TRUE(wait_for(planner, req, [&] { return planner.latest(n) ? n.sequence > before : planner.status() != Status::ok; }));
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(n) ? n.sequence > before : planner.status() != Status::ok; }));
   EXPECT_GE(planner.stats().map_replans, 1u);
   EXPECT_GE(planner.stats().invalid_replans, 1u);
   if (planner.status() == Status::ok) {
@@ -119,7 +108,7 @@ TEST(CorridorPlanner, NoValidPathMeansNoCorridor) {
   planner.set_route({{b.x, b.y, 0.0}});
   planner.start();
   const PlanRequest req{{a.x, a.y, 0.0}, {}, 0.0};
-  ASSERT_TRUE(wait_for(planner, req, [&] { return planner.status() == Status::planning_no_path; }));
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.status() == Status::planning_no_path; }));
   Corridor c;
   EXPECT_FALSE(planner.latest(c));
   EXPECT_GE(planner.stats().failures, 1u);
@@ -138,7 +127,7 @@ TEST(CorridorPlanner, IntentLookAheadFollowsThePush) {
   const Vec2 push = normalized(b - a) * 0.3;
   const PlanRequest req{{a.x, a.y, std::atan2(push.y, push.x)}, push, 0.0};
   Corridor c;
-  ASSERT_TRUE(wait_for(planner, req, [&] { return planner.latest(c); }));
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(c); }));
   EXPECT_FALSE(c.goal_is_final);
   const Vec2 to_goal = c.goal.position() - a;
   EXPECT_GT(norm(to_goal), 0.1);
@@ -147,7 +136,7 @@ TEST(CorridorPlanner, IntentLookAheadFollowsThePush) {
   // Turning the push around replans towards the new direction.
   const PlanRequest back{{a.x, a.y, 0.0}, -push, 0.0};
   const std::uint64_t before = c.sequence;
-  ASSERT_TRUE(wait_for(planner, back, [&] { return planner.latest(c) && c.sequence > before; }));
+  ASSERT_TRUE(test::wait_for(planner, back, [&] { return planner.latest(c) && c.sequence > before; }));
   EXPECT_GE(planner.stats().intent_replans, 1u);
   EXPECT_GT(dot(c.goal.position() - a, -push), 0.0);
   planner.stop();
@@ -168,7 +157,7 @@ TEST(CorridorPlanner, HandOffIsConsistentUnderConcurrentReads) {
   const Vec2 push = normalized(b - a) * 0.3;
   Corridor c;
   // The first corridor waits for the per-map set-up (slow under the sanitizer).
-  ASSERT_TRUE(wait_for(planner, {{a.x, a.y, 0.0}, push, 0.0}, [&] { return planner.latest(c); }));
+  ASSERT_TRUE(test::wait_for(planner, {{a.x, a.y, 0.0}, push, 0.0}, [&] { return planner.latest(c); }));
   std::uint64_t last = c.sequence, reads = 0, distinct = 0;
   const auto until = std::chrono::steady_clock::now() + 1500ms;
   int k = 0;

@@ -122,17 +122,6 @@ TEST(LiveObstacles, GridSearchMasksLiveCellsAndRestoresThem) {
   EXPECT_EQ(gs.traversable_count(), before);
 }
 
-// Waits (up to 10 s) until pred() holds, feeding the step's request like the 50 Hz loop would.
-template <class Pred>
-bool wait_for(CorridorPlanner& p, const PlanRequest& req, Pred pred) {
-  const auto until = std::chrono::steady_clock::now() + 10s;
-  while (std::chrono::steady_clock::now() < until) {
-    p.request(req);
-    if (pred()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
 
 TEST(LiveObstacles, CorridorPlannerReplansRoundALiveChairAndBackWhenItGoes) {
   const auto m = test::load_map("aaf_care_home");
@@ -145,7 +134,7 @@ TEST(LiveObstacles, CorridorPlannerReplansRoundALiveChairAndBackWhenItGoes) {
   planner.start();
   const PlanRequest req{kStart, {}, 0.0};
   Corridor c;
-  ASSERT_TRUE(wait_for(planner, req, [&] { return planner.latest(c); }));
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(c); }));
   const auto straight = [](const Corridor& k) {
     for (std::size_t i = 0; i < k.size; ++i)
       if (std::fabs(k.points[i].pose.y - kStart.y) > 0.02) return false;
@@ -157,7 +146,7 @@ TEST(LiveObstacles, CorridorPlannerReplansRoundALiveChairAndBackWhenItGoes) {
   const LiveObstacles chair = chair_cells(*m.grid, 1.0);
   planner.set_live_obstacles(chair);
   const std::uint64_t first = c.sequence;
-  ASSERT_TRUE(wait_for(planner, req, [&] { return planner.latest(c) && c.sequence > first; }));
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(c) && c.sequence > first; }));
   EXPECT_FALSE(straight(c));
   double closest = 1e9;
   for (std::size_t i = 0; i < c.size; ++i) closest = std::min(closest, distance_to_points(c.points[i].pose.position(), chair));
@@ -182,7 +171,7 @@ TEST(LiveObstacles, CorridorPlannerReplansRoundALiveChairAndBackWhenItGoes) {
   gone.stamp = 1.5;
   planner.set_live_obstacles(gone);
   const std::uint64_t second = c.sequence;
-  ASSERT_TRUE(wait_for(planner, req, [&] { return planner.latest(c) && c.sequence > second && straight(c); }));
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(c) && c.sequence > second && straight(c); }));
   EXPECT_EQ(planner.stats().live_updates, 2u);
   planner.stop();
 }
