@@ -55,6 +55,8 @@ struct PathPlanner::Impl {
   void rebuild();
   void yaw_along_path(std::vector<Pose2>& poses) const;
   void face_along_segments(std::vector<Pose2>& poses) const;
+  // The base's yaw when it travels along d (config.travel_yaw_offset: reversed driving).
+  double travel_yaw(Vec2 d) const noexcept { return wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset); }
   bool motion_valid(const Pose2& a, const Pose2& b) const;
   std::unique_ptr<GridSearch> band_search;  // cells with the inscribed disc clear, per map
   bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses, Clock::time_point deadline) const;
@@ -272,14 +274,16 @@ bool PathPlanner::Impl::motion_valid(const Pose2& a, const Pose2& b) const {
 
 void PathPlanner::Impl::yaw_along_path(std::vector<Pose2>& poses) const {
   // Sampled yaws at interior vertices are arbitrary; the person walks behind the base, so the
-  // base should face along the path wherever that heading fits (else keep the planner's yaw).
+  // base should face along the path wherever that heading fits (else keep the planner's yaw),
+  // at the vertices and along the segments between them.
   for (std::size_t i = 1; i + 1 < poses.size(); ++i) {
     const Vec2 d = poses[i + 1].position() - poses[i - 1].position();
     if (squared_norm(d) < 1e-12) continue;
     Pose2 p = poses[i];
-    p.yaw = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
+    p.yaw = travel_yaw(d);
     if (fv.valid(p) && motion_valid(poses[i - 1], p) && motion_valid(p, poses[i + 1])) poses[i] = p;
   }
+  face_along_segments(poses);
 }
 
 void PathPlanner::Impl::face_along_segments(std::vector<Pose2>& poses) const {
@@ -299,7 +303,7 @@ void PathPlanner::Impl::face_along_segments(std::vector<Pose2>& poses) const {
       out.push_back(b);
       continue;
     }
-    const double heading = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
+    const double heading = travel_yaw(d);
     if (std::fabs(wrap_angle(a.yaw - heading)) < kAligned && std::fabs(wrap_angle(b.yaw - heading)) < kAligned) {
       out.push_back(b);
       continue;
@@ -346,7 +350,7 @@ bool PathPlanner::Impl::grid_route(const GridSearch& gs, const Pose2& start, con
   poses.push_back(goal);
   for (std::size_t i = 1; i + 1 < poses.size(); ++i) {
     const Vec2 d = poses[i + 1].position() - poses[i - 1].position();
-    poses[i].yaw = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
+    poses[i].yaw = travel_yaw(d);
   }
   // Consecutive duplicates (an anchor equal to the start's cell centre) are harmless; every
   // straight motion must be valid, including the turns at the ends.
@@ -392,7 +396,7 @@ bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::v
     double along = goal.yaw;
     if (i < n) {
       const Vec2 d = g.points[std::min(n - 1, i + 3)] - g.points[i >= 3 ? i - 3 : 0];
-      along = wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset);
+      along = travel_yaw(d);
       p = {g.points[i].x, g.points[i].y, along};
     } else {
       p = goal;  // the goal's yaw is fixed
@@ -518,7 +522,7 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     out.status = Status::ok;
     out.source = PathSource::straight;
     out.poses = {start, goal_fit};
-    m.face_along_segments(out.poses);
+    m.yaw_along_path(out.poses);
     return finish(out);
   }
 
@@ -534,7 +538,6 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
   const auto done = [&](PathSource source) -> PlannedPath {
     m.shorten(poses, goals, shorten_deadline);
     m.yaw_along_path(poses);
-    m.face_along_segments(poses);
     out.status = Status::ok;
     out.source = source;
     out.poses = std::move(poses);
@@ -582,7 +585,6 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     for (unsigned int i = 0; i < path->getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path->getState(i)));
     m.shorten(poses, goals, deadline);
     m.yaw_along_path(poses);
-    m.face_along_segments(poses);
     out.status = Status::ok;
     out.source = PathSource::sampling;
     out.poses = std::move(poses);
