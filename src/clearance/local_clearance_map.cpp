@@ -252,8 +252,7 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
         prior = prior_obstacle(origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_});
       }
       out[i] = (hit || prior) ? 1 : 0;
-      const bool new_to_map = hit && !prior && hit_laser_[s] != 0 && now - hit_time_[s] <= config_.unmapped_recent_s &&
-                              !near_prior_obstacle(gx, gy, gap);
+      const bool new_to_map = !prior && laser_hit(s, gx, gy, config_.unmapped_recent_s) && !near_prior_obstacle(gx, gy, gap);
       out_unmapped[i] = new_to_map ? 1 : 0;
       unmapped += new_to_map ? 1 : 0;
     }
@@ -262,6 +261,10 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   unmapped_count_ = unmapped;
   field_.rebuild_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
   return status;
+}
+
+bool LocalClearanceMap::laser_hit(std::size_t slot, std::int64_t gx, std::int64_t gy, double max_age_s) const noexcept {
+  return hit_key_[slot] == key_of(gx, gy) && hit_laser_[slot] != 0 && now_ - hit_time_[slot] <= max_age_s;
 }
 
 bool LocalClearanceMap::near_prior_obstacle(std::int64_t gx, std::int64_t gy, int gap) const noexcept {
@@ -291,7 +294,7 @@ void LocalClearanceMap::live_obstacles(LiveObstacles& out, double prior_gap_m) c
   const auto live_at = [&](int i, int j) {
     const std::int64_t gx = gx0_ + i, gy = gy0_ + j;
     const std::size_t s = static_cast<std::size_t>((((gy % n) + n) % n) * n + (((gx % n) + n) % n));
-    if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || now_ - hit_time_[s] > config_.hit_lifetime_s) return false;
+    if (!laser_hit(s, gx, gy, config_.hit_lifetime_s)) return false;
     // (most live hits are the mapped walls themselves)
     return !near_prior_obstacle(gx, gy, gap);
   };
@@ -372,8 +375,7 @@ double LocalClearanceMap::unmapped_age(Vec2 p, double radius_m) const noexcept {
     for (std::int64_t gx = cx - r; gx <= cx + r; ++gx) {
       if (gx < gx0_ || gy < gy0_ || gx >= gx0_ + n_ || gy >= gy0_ + n_) continue;
       const std::size_t s = slot_of(gx, gy);
-      if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || now_ - hit_time_[s] > config_.hit_lifetime_s) continue;
-      if (prior_obstacle_cell(gx, gy)) continue;
+      if (!laser_hit(s, gx, gy, config_.hit_lifetime_s) || prior_obstacle_cell(gx, gy)) continue;
       oldest = std::min(oldest, first_seen_[s]);
     }
   return now_ - oldest;

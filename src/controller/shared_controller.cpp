@@ -34,6 +34,34 @@ BlendConfig shared_blend_defaults() {
 
 namespace {
 
+// The stop zone (after Nav2's collision monitor): the lane the footprint sweeps straight
+// ahead, as long as it takes to react and brake at the wanted speed (the push, not the command:
+// a stopped base must not creep into a shrunken zone). The blend alone keeps only the stop
+// distance and the rule toward the nearest point: it crept on toward a person who stepped into
+// a narrow corridor, and the planner's corridor squeezed round them.
+//  - It stops for what appears in the way: an unmapped obstacle (not in the prior map) in the
+//    lane of the proposed motion, first seen less than kAppearedS ago. A chair seen from afar
+//    is older by the time it is that close: the corridor leads round it.
+//  - The stop holds (`holding`), whatever the corridor says, while the lane in the direction
+//    the person pushes holds any unmapped obstacle; it lifts as soon as the lasers see the lane
+//    clear.
+// The mapped walls stay the planner's and the blend's: no false stops there. Follow mode has no
+// push to hold for (the caller asks only in the assisted loop). Allocation-free.
+bool stop_zone_holds(bool holding, const LocalClearanceMap& clearance, const PlannerConfig& pc, const Pose2& map_T_base,
+                     const Twist2& proposed, const Twist2& u_h) noexcept {
+  constexpr double kAppearedS = 1.0;
+  if (pc.control.stop_zone_time_s <= 0.0) return false;
+  const double v = std::min(pc.limits.max_speed, std::max(norm(proposed.linear()), norm(u_h.linear())));
+  const double zone = pc.control.stop_distance_m + v * pc.control.stop_zone_time_s + v * v / (2.0 * pc.limits.max_accel);
+  if (holding) {
+    const Vec2 along = norm(u_h.linear()) > 1e-3 ? u_h.linear() : proposed.linear();
+    return norm(along) > 1e-3 && clearance.sweep_unmapped(map_T_base, along, DirectionFrame::base, zone).hit;
+  }
+  if (!(norm(proposed.linear()) > 1e-3)) return false;
+  const SweepResult lane = clearance.sweep_unmapped(map_T_base, proposed.linear(), DirectionFrame::base, zone);
+  return lane.hit && clearance.unmapped_age(lane.obstacle_point, 0.15) < kAppearedS;
+}
+
 // The blend sees the planner-level limits and the patient's options; one source of truth each.
 BlendConfig effective_blend(const SharedControllerConfig& c) {
   BlendConfig b = c.blend;
@@ -316,34 +344,9 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     }
   }
 
-  // The stop zone (after Nav2's collision monitor): the lane the footprint sweeps straight
-  // ahead, as long as it takes to react and brake at the wanted speed (the push, not the
-  // command: a stopped base must not creep into a shrunken zone). The blend alone keeps only
-  // the stop distance and the rule toward the nearest point: it crept on toward a person who
-  // stepped into a narrow corridor, and the planner's corridor squeezed round them.
-  //  - It stops for what appears in the way: an unmapped obstacle (not in the prior map) in the
-  //    lane of the proposed motion, first seen less than kAppearedS ago. A chair seen from
-  //    afar is older by the time it is that close: the corridor leads round it.
-  //  - The stop holds, whatever the corridor says, while the lane in the direction the person
-  //    pushes holds any unmapped obstacle; it lifts as soon as the lasers see the lane clear.
-  // The mapped walls stay the planner's and the blend's: no false stops there. Follow mode has
-  // no push to hold for; it keeps its place by the person through the blend.
-  constexpr double kAppearedS = 1.0;
-  if (pose_ok && m.config.mode == ControlMode::assisted && m.config.planner.control.stop_zone_time_s > 0.0 &&
-      wants_motion) {
-    const double v = std::min(m.config.planner.limits.max_speed, std::max(norm(proposed.linear()), norm(u_h.linear())));
-    const double zone = m.config.planner.control.stop_distance_m + v * m.config.planner.control.stop_zone_time_s +
-                        v * v / (2.0 * m.config.planner.limits.max_accel);
-    if (m.way_blocked) {
-      const Vec2 along = norm(u_h.linear()) > 1e-3 ? u_h.linear() : proposed.linear();
-      m.way_blocked = norm(along) > 1e-3 && m.clearance.sweep_unmapped(map_T_base, along, DirectionFrame::base, zone).hit;
-    } else if (norm(proposed.linear()) > 1e-3) {
-      const SweepResult lane = m.clearance.sweep_unmapped(map_T_base, proposed.linear(), DirectionFrame::base, zone);
-      m.way_blocked = lane.hit && m.clearance.unmapped_age(lane.obstacle_point, 0.15) < kAppearedS;
-    }
-  } else {
-    m.way_blocked = false;
-  }
+  // The stop zone (see stop_zone_holds()).
+  m.way_blocked = pose_ok && m.config.mode == ControlMode::assisted && wants_motion &&
+                  stop_zone_holds(m.way_blocked, m.clearance, m.config.planner, map_T_base, proposed, u_h);
   if (m.way_blocked) {
     // The whole command: turning in place swung the lane off the person, and the base then
     // crept round them.

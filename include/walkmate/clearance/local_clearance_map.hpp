@@ -109,6 +109,8 @@ class LocalClearanceMap {
  private:
   void mark_hit(Vec2 map_point, double stamp, bool laser) noexcept;
   bool prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept;
+  // The slot holds a laser hit of global cell (gx, gy) at most max_age_s old (now_ set).
+  bool laser_hit(std::size_t slot, std::int64_t gx, std::int64_t gy, double max_age_s) const noexcept;
   // A prior obstacle within `gap` cells (per axis) of the global cell, itself included.
   bool near_prior_obstacle(std::int64_t gx, std::int64_t gy, int gap) const noexcept;
   void clear_ray(Vec2 from, Vec2 to) noexcept;
