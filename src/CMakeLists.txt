@@ -2,8 +2,9 @@
 walkmate_add_module(core DEPS yaml-cpp Eigen3::Eigen)
 walkmate_add_module(map USES core)
 walkmate_add_module(scenario USES core map)
-walkmate_add_module(follow USES core DEPS Eigen3::Eigen)
 walkmate_add_module(clearance USES core map DEPS fcl octomap octomath)
+# The follow law measures the person from the footprint and checks its place in the prior map.
+walkmate_add_module(follow USES core map clearance DEPS Eigen3::Eigen)
 walkmate_add_module(perception USES core map DEPS octomap octomath)
 walkmate_add_module(body USES core)
 walkmate_add_module(intent USES core)

@@ -32,6 +32,8 @@ std::string check(const FollowConfig& c) {
   const double place = std::hypot(c.ahead_m, c.lateral_m);
   if (!(place >= c.band_min_m && place <= c.band_max_m)) return bad("ahead", c.ahead_m, "the place (ahead, lateral) must lie inside the band");
   if (!(c.lateral_m >= 0.3)) return bad("lateral", c.lateral_m, "must be >= 0.3 m so the place is off the person's path");
+  if (!in(c.min_lateral_m, 0.3, c.lateral_m)) return bad("min_lateral", c.min_lateral_m, "must be in [0.3, lateral] m");
+  if (!in(c.place_clearance_m, 0.0, 2.0)) return bad("place_clearance", c.place_clearance_m, "must be in [0, 2] m");
   if (!in(c.position_gain, 0.01, 10.0)) return bad("position_gain", c.position_gain, "must be in [0.01, 10] 1/s");
   if (!in(c.yaw_gain, 0.01, 10.0)) return bad("yaw_gain", c.yaw_gain, "must be in [0.01, 10] 1/s");
   if (!in(c.person_bearing_rad, 0.0, kPi)) return bad("person_bearing", c.person_bearing_rad, "must be in [0, pi] rad");
@@ -41,6 +43,80 @@ std::string check(const FollowConfig& c) {
   if (!in(c.max_omega_rps, 0.01, 2.0)) return bad("max_omega", c.max_omega_rps, "must be in [0.01, 2] rad/s");
   if (!in(c.lost_decel_mps2, 0.01, 3.0)) return bad("lost_decel", c.lost_decel_mps2, "must be in [0.01, 3] m/s^2");
   return {};
+}
+
+const char* to_string(FollowPlace p) noexcept {
+  switch (p) {
+    case FollowPlace::beside: return "beside";
+    case FollowPlace::narrowed: return "narrowed";
+    case FollowPlace::leading: return "leading";
+    case FollowPlace::held: return "held";
+  }
+  return "unknown";
+}
+
+void FollowTarget::set_geometry(const Footprint& footprint, std::shared_ptr<const DistanceField> prior) {
+  footprint_ = footprint;
+  prior_ = std::move(prior);
+}
+
+double FollowTarget::footprint_distance(const Pose2& map_T_base, Vec2 p) const noexcept {
+  // Point to convex polygon (counter-clockwise, base frame): 0 inside, else the nearest edge.
+  const Vec2 q = rotate(p - map_T_base.position(), -map_T_base.yaw);
+  const std::vector<Vec2>& v = footprint_.vertices();
+  const std::size_t n = v.size();
+  bool inside = true;
+  double best = 1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % n];
+    const Vec2 e = b - a;
+    if (cross(e, q - a) < 0.0) inside = false;
+    const double t = std::clamp(dot(q - a, e) / std::max(squared_norm(e), 1e-18), 0.0, 1.0);
+    best = std::min(best, norm(q - (a + e * t)));
+  }
+  return inside ? 0.0 : best;
+}
+
+bool FollowTarget::place_usable(Vec2 person, Vec2 place) const noexcept {
+  if (!prior_ || prior_->empty()) return true;
+  if (prior_->distance(place) < config_.place_clearance_m) return false;
+  // In sight of the person: no wall between them (a place round a corner, or through a wall,
+  // would lead the robot away from the person).
+  const double length = norm(place - person);
+  const int samples = static_cast<int>(std::ceil(length / 0.1));
+  for (int i = 1; i < samples; ++i) {
+    if (prior_->distance(person + (place - person) * (static_cast<double>(i) / samples)) < 0.1) return false;
+  }
+  return true;
+}
+
+Vec2 FollowTarget::choose_place(Vec2 person, double side) noexcept {
+  // The configured place first, then narrower ones at the same distance from the person, then
+  // straight ahead of them: the first usable one (an allocation-free handful of field lookups).
+  const FollowConfig& c = config_;
+  const double reach = std::hypot(c.ahead_m, c.lateral_m);
+  constexpr int kSteps = 4;
+  Vec2 place;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double lateral = c.lateral_m + (c.min_lateral_m - c.lateral_m) * k / kSteps;
+    const double ahead = k == 0 ? c.ahead_m : std::sqrt(std::max(0.0, reach * reach - lateral * lateral));
+    place = person + rotate(Vec2{ahead, side * lateral}, heading_);
+    if (place_usable(person, place)) {
+      diag_.place_kind = k == 0 ? FollowPlace::beside : FollowPlace::narrowed;
+      held_place_ = place;
+      have_place_ = true;
+      return place;
+    }
+  }
+  place = person + rotate(Vec2{reach, 0.0}, heading_);
+  if (place_usable(person, place)) {
+    diag_.place_kind = FollowPlace::leading;
+    held_place_ = place;
+    have_place_ = true;
+    return place;
+  }
+  diag_.place_kind = FollowPlace::held;
+  return have_place_ ? held_place_ : person + rotate(Vec2{c.ahead_m, side * c.lateral_m}, heading_);
 }
 
 void FollowTarget::configure(const FollowConfig& config) {
@@ -56,6 +132,7 @@ void FollowTarget::reset(const Pose2& map_T_base) noexcept {
   walking_ = false;
   last_ = Twist2{};
   have_time_ = false;
+  have_place_ = false;
   diag_ = FollowDiagnostics{};
 }
 
@@ -73,7 +150,7 @@ Status FollowTarget::compute(double now, const Pose2& map_T_base, const Followed
   Status status = Status::ok;
   switch (target.state()) {
     case TargetState::tracking:
-      u_h = follow(map_T_base, target.estimate(), status);
+      u_h = follow(map_T_base, target, status);
       break;
     case TargetState::lost:
       u_h = search(dt, map_T_base, target.estimate().position, true);
@@ -88,8 +165,26 @@ Status FollowTarget::compute(double now, const Pose2& map_T_base, const Followed
   return status;
 }
 
-Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& person, Status& status) noexcept {
+Vec2 FollowTarget::keep_off(Vec2 v, const Pose2& map_T_base, Vec2 person, double min_m, double slow_m) const noexcept {
+  // No component toward the person inside min_m (footprint to their centre); a linearly
+  // shrinking one up to slow_m.
+  const Vec2 to_person = person - map_T_base.position();
+  if (!(norm(to_person) > 1e-9)) return v;
+  const Vec2 n = normalized(to_person);
+  const double d = footprint_distance(map_T_base, person);
+  const double allowed = config_.max_speed_mps * std::clamp((d - min_m) / (slow_m - min_m + 1e-9), 0.0, 1.0);
+  const double toward = dot(v, n);
+  return toward > allowed ? v - n * (toward - allowed) : v;
+}
+
+Vec2 FollowTarget::proxemics(const Pose2& map_T_base, Vec2 v, const FollowedPerson& target) const noexcept {
+  if (target.state() == TargetState::none) return v;
+  return keep_off(v, map_T_base, target.estimate().position, config_.proxemic_min_m, config_.band_min_m);
+}
+
+Twist2 FollowTarget::follow(const Pose2& map_T_base, const FollowedPerson& target, Status& status) noexcept {
   const FollowConfig& c = config_;
+  const TargetEstimate& person = target.estimate();
   const Vec2 p = person.position, r = map_T_base.position();
   const double speed = norm(person.velocity);
   if (!heading_known_) {
@@ -101,9 +196,9 @@ Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& perso
   const Vec2 h{std::cos(heading_), std::sin(heading_)};
   // The free side: left of the walking direction when the crutch is in the right hand.
   const double side = c.crutch_side == CrutchSide::right ? 1.0 : -1.0;
-  const Vec2 place = p + rotate(Vec2{c.ahead_m, side * c.lateral_m}, heading_);
+  const Vec2 place = choose_place(p, side);
   const Vec2 to_person = p - r;
-  const double d = norm(to_person);
+  const double d = footprint_distance(map_T_base, p);
   const bool in_band = d >= c.band_min_m && d <= c.band_max_m;
 
   Vec2 v;
@@ -122,17 +217,13 @@ Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& perso
     v = in_band ? Vec2{} : (place - r) * c.position_gain;
   }
   v = clamp_norm(v, c.max_speed_mps);
+  diag_.pace_mps = norm(v);
   // Proxemics: no approach inside proxemic_min, a linearly shrinking approach speed up to the
   // band's inner edge.
-  if (d > 1e-9) {
-    const Vec2 n = to_person / d;
-    const double toward = dot(v, n);
-    const double allowed = c.max_speed_mps * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
-    if (toward > allowed) v -= n * (toward - allowed);
-  }
+  v = proxemics(map_T_base, v, target);
   // Keep the person at the side laser's bearing (on the person's side of the robot).
   double omega = 0.0;
-  if (d > 1e-6) {
+  if (norm(to_person) > 1e-6) {
     const double bearing = std::atan2(to_person.y, to_person.x);
     omega = yaw_rate_toward(bearing + side * c.person_bearing_rad - map_T_base.yaw);
   }
@@ -160,8 +251,9 @@ Twist2 FollowTarget::search(double dt, const Pose2& map_T_base, Vec2 last_seen, 
     omega = s > 1e-12 ? last_.omega * (slower / s) : 0.0;
   }
   walking_ = false;
+  diag_.pace_mps = 0.0;
   diag_.place = last_seen;
-  diag_.distance_m = turn ? norm(last_seen - map_T_base.position()) : 0.0;
+  diag_.distance_m = turn ? footprint_distance(map_T_base, last_seen) : 0.0;
   diag_.person_walking = false;
   diag_.in_band = false;
   return Twist2{v.x, v.y, omega};

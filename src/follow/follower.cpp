@@ -24,6 +24,9 @@ std::string check(const FollowerConfig& c) {
   if (!(std::isfinite(c.person_timeout_s) && c.person_timeout_s > 0.0 && c.person_timeout_s <= 5.0)) {
     return bad("person_timeout", c.person_timeout_s, "must be in (0, 5] s");
   }
+  if (!(std::isfinite(c.map_gap_m) && c.map_gap_m >= 0.0 && c.map_gap_m <= 1.0)) {
+    return bad("map_gap", c.map_gap_m, "must be in [0, 1] m");
+  }
   if (!(std::isfinite(c.look_behind_turn_rad) && c.look_behind_turn_rad >= 0.0 && c.look_behind_turn_rad <= kPi)) {
     return bad("look_behind_turn", c.look_behind_turn_rad, "must be in [0, pi] rad");
   }
@@ -44,7 +47,27 @@ void Follower::configure(const SensorLayout& layout, const FollowerConfig& confi
   last_now_ = -1e300;
   looking_behind_ = false;
   candidates_.clear();
+  dropped_mapped_ = 0;
   configured_ = true;
+}
+
+void Follower::set_geometry(const Footprint& footprint, std::shared_ptr<const DistanceField> prior) {
+  law_.set_geometry(footprint, prior);
+  prior_ = std::move(prior);
+}
+
+void Follower::drop_mapped_candidates() noexcept {
+  if (!prior_ || prior_->empty() || config_.map_gap_m <= 0.0) return;
+  int kept = 0;
+  for (int i = 0; i < candidates_.count; ++i) {
+    const PersonCandidate& c = candidates_[i];
+    if (prior_->distance(c.position) < config_.map_gap_m) {
+      ++dropped_mapped_;
+      continue;
+    }
+    candidates_.items[static_cast<std::size_t>(kept++)] = c;
+  }
+  candidates_.count = kept;
 }
 
 bool Follower::designate(int track_id, double now) noexcept { return target_.designate(tracker_, track_id, now); }
@@ -126,6 +149,7 @@ Status Follower::step(double now, const Pose2& map_T_base, const SensorFrame& se
     detector_.set_hints(hints.data(), hint_count);
     const Status s = detector_.detect(map_T_base, views.data(), laser_count_, candidates_);
     if (!is_ok(s)) return s;
+    drop_mapped_candidates();
     for (int i = 0; i < laser_count_; ++i) {
       const auto k = static_cast<std::size_t>(i);
       if (views[k].count > 0) used_stamp_[k] = sensors.lasers[k].stamp;

@@ -84,7 +84,8 @@ void follow_crutch_user(bool bodies) {
     if (id == 0) continue;
     ++cycles;
     const Vec2 p = person.at(t);
-    const double d = norm(p - loop.base.pose.position());
+    // Footprint to the person's centre, as the law and the benchmark measure it.
+    const double d = loop.follower.law().footprint_distance(loop.base.pose, p);
     min_d = std::min(min_d, d);
     tracking += loop.follower.target().state() == TargetState::tracking ? 1 : 0;
     EXPECT_TRUE(loop.follower.target().track_id() == id || loop.follower.target().state() != TargetState::tracking);
@@ -206,7 +207,7 @@ TEST(Follower, LooksBehindForAPersonStandingInTheBlindRearAndFollows) {
     }
     if (t > 8.0 && norm(person.velocity(t)) > 0.1) {
       ++walking;
-      const double d = norm(person.at(t) - loop.base.pose.position());
+      const double d = loop.follower.law().footprint_distance(loop.base.pose, person.at(t));
       in_band += (d >= 0.7 && d <= 1.5) ? 1 : 0;
     }
   }

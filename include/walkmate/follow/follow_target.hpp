@@ -4,15 +4,24 @@
 // who cannot push; the robot walks close by, ahead and to the side, with no contact).
 //
 // The robot keeps a place fixed to the person's walking direction: ahead_m in front and
-// lateral_m to the side away from the crutch, so it never stands in the person's way. It goes at
+// lateral_m to the side away from the crutch, so it never stands in the person's way. Beside a
+// wall the place narrows toward the person (down to min_lateral_m, further ahead so the distance
+// stays) and, where even that does not fit (a doorway, a 1.6 m corridor), the robot leads on the
+// person's line; a place must be free in the prior map and in sight of the person. It goes at
 // the person's pace (the person's velocity as feed-forward plus a proportional pull to the
 // place), waits when the person stops, never moves toward the person inside the proxemic
-// minimum, and turns so the person stays in one of the side lasers. Distances are measured
-// from the base origin to the person's estimated centre.
+// minimum, and turns so the person stays in one of the side lasers.
+//
+// Distances to the person are measured from the base footprint to the person's estimated
+// centre, as the benchmark's follow metrics measure them (spec/scenarios.md, "follow"); the
+// place's offsets (ahead_m, lateral_m) are from the person's centre to the base origin.
 //
 // configure() throws InputError; compute() is noexcept and allocation-free.
+#include <memory>
 #include <string>
 
+#include "walkmate/clearance/distance_field.hpp"
+#include "walkmate/clearance/footprint.hpp"
 #include "walkmate/core/geometry.hpp"
 #include "walkmate/core/status.hpp"
 #include "walkmate/follow/followed_person.hpp"
@@ -24,12 +33,21 @@ enum class CrutchSide : unsigned char { right = 0, left = 1 };
 struct FollowConfig {
   /// The hand that holds the crutch; the robot walks on the other side.
   CrutchSide crutch_side = CrutchSide::right;
-  /// The place relative to the person's walking direction (m): 0.4 ahead, 0.9 to the free side
-  /// (0.98 m away). From there the person is seen about 114 deg to the robot's side, inside
-  /// Pepper's side laser wedge (70.7-130.7 deg), and the robot is outside the person's path.
-  double ahead_m = 0.4;
-  double lateral_m = 0.9;
-  /// The follow band (m): inside it while walking; the metrics report the in-band fraction.
+  /// The place relative to the person's walking direction (m, person's centre to base origin):
+  /// 0.7 ahead, 1.0 to the free side. The footprint is then about 0.95 m from the person's
+  /// centre, mid-band, the person is seen about 125 deg to the robot's side (Pepper's side laser
+  /// wedge is 70.7-130.7 deg, and the robot turns to bring them to its centre), and the robot is
+  /// off the person's path.
+  double ahead_m = 0.7;
+  double lateral_m = 1.0;
+  /// Beside a wall the place's side offset narrows to this (m), moving ahead to keep the
+  /// distance: 0.55 leaves a hand's width between a 0.25 m person and Pepper's 0.237 m half-width.
+  double min_lateral_m = 0.55;
+  /// A place is usable when the prior map is this free around it (m): Pepper's circumscribed
+  /// radius, 0.257 m, plus a margin.
+  double place_clearance_m = 0.35;
+  /// The follow band (m, footprint to the person's centre): inside it while walking; the
+  /// metrics report the in-band fraction.
   double band_min_m = 0.7;
   double band_max_m = 1.5;
   /// Never closer: inside this distance the command has no component toward the person (m).
@@ -57,11 +75,23 @@ struct FollowConfig {
 /// Empty when valid; else "follow.<key> = value: rule".
 std::string check(const FollowConfig& c);
 
+/// Which place compute() chose (see FollowConfig).
+enum class FollowPlace : unsigned char {
+  beside = 0,    ///< the configured place, ahead and to the free side
+  narrowed = 1,  ///< closer to the person's side (a wall on the free side)
+  leading = 2,   ///< ahead on the person's line (no room beside them)
+  held = 3,      ///< no candidate fits: the last usable place is kept
+};
+const char* to_string(FollowPlace p) noexcept;
+
 /// What compute() reports besides the twist (diagnostics and metrics).
 struct FollowDiagnostics {
   Vec2 place;                ///< the target place (map frame)
-  double distance_m = 0.0;   ///< base origin to the person's estimated centre
+  FollowPlace place_kind = FollowPlace::beside;
+  double distance_m = 0.0;   ///< base footprint to the person's estimated centre
   double heading_rad = 0.0;  ///< the person's walking direction used (map frame)
+  /// The speed the law wants before the proxemic rule (m/s): the pace a corridor's detour goes at.
+  double pace_mps = 0.0;
   bool person_walking = false;
   bool in_band = false;
 };
@@ -70,6 +100,12 @@ class FollowTarget {
  public:
   void configure(const FollowConfig& config);
   const FollowConfig& config() const noexcept { return config_; }
+  /// The base's footprint (distances to the person are measured from it; default Pepper's
+  /// shell) and the prior map's distance field the places are checked in (none: every place is
+  /// usable). Setup side; compute() only reads them.
+  void set_geometry(const Footprint& footprint, std::shared_ptr<const DistanceField> prior);
+  /// Distance from the footprint at map_T_base to the map point p (0 inside).
+  double footprint_distance(const Pose2& map_T_base, Vec2 p) const noexcept;
   /// Forgets the person's heading and the last command (a new follow session).
   void reset(const Pose2& map_T_base) noexcept;
 
@@ -83,13 +119,25 @@ class FollowTarget {
   /// non-finite pose (both with a zero twist).
   Status compute(double now, const Pose2& map_T_base, const FollowedPerson& target, Twist2& u_h) noexcept;
   const FollowDiagnostics& diagnostics() const noexcept { return diag_; }
+  /// The proxemic rule compute() applies, for any planar velocity (map frame): no component
+  /// toward the followed person inside proxemic_min_m, a linearly shrinking one up to
+  /// band_min_m. The controller applies it to a corridor's detour too. Passers-by are the
+  /// corridor's and the blend's (live obstacles), as in the pushed mode.
+  Vec2 proxemics(const Pose2& map_T_base, Vec2 v_map, const FollowedPerson& target) const noexcept;
 
  private:
-  Twist2 follow(const Pose2& map_T_base, const TargetEstimate& person, Status& status) noexcept;
+  Twist2 follow(const Pose2& map_T_base, const FollowedPerson& target, Status& status) noexcept;
+  Vec2 keep_off(Vec2 v, const Pose2& map_T_base, Vec2 person, double min_m, double slow_m) const noexcept;
   Twist2 search(double dt, const Pose2& map_T_base, Vec2 last_seen, bool turn) noexcept;
   double yaw_rate_toward(double yaw_error) const noexcept;
+  Vec2 choose_place(Vec2 person, double side) noexcept;
+  bool place_usable(Vec2 person, Vec2 place) const noexcept;
 
   FollowConfig config_;
+  Footprint footprint_;
+  std::shared_ptr<const DistanceField> prior_;
+  Vec2 held_place_;
+  bool have_place_ = false;
   FollowDiagnostics diag_;
   double heading_ = 0.0;       // the person's last walking direction (map frame)
   bool heading_known_ = false;

@@ -3,6 +3,7 @@
 // horizontal lasers, the multi-person tracker, the followed person, and the follow law. One
 // step() per control cycle (50 Hz); each laser frame is used once, when its stamp is new.
 #include <array>
+#include <memory>
 #include <string>
 
 #include "walkmate/core/sensor_data.hpp"
@@ -27,6 +28,10 @@ struct FollowerConfig {
   /// look_behind(): Pepper is blind behind (131-229 deg), where the person stands at the start;
   /// the robot turns this far toward the crutch side so that a side laser sees behind (rad).
   double look_behind_turn_rad = 1.13;  // 65 deg: a person straight behind appears at 115 deg
+  /// A leg candidate this close to a mapped obstacle (m, centre to the prior map's nearest
+  /// occupied cell) is part of the building: a person's leg is at least a sole's width off a
+  /// wall, door frames and furniture legs in the map are on it.
+  double map_gap_m = 0.12;
 };
 
 /// Empty when valid; else the first message of the parts' checks.
@@ -35,6 +40,11 @@ std::string check(const FollowerConfig& c);
 class Follower {
  public:
   void configure(const SensorLayout& layout, const FollowerConfig& config);
+  /// The footprint the person's distance is measured from, and the prior map the follow law
+  /// checks its places in (see FollowTarget::set_geometry). The prior map also screens the leg
+  /// candidates: a leg-shaped cluster on a mapped wall (a door frame, a table leg drawn in the
+  /// map) is not a person (map_gap_m). Setup side.
+  void set_geometry(const Footprint& footprint, std::shared_ptr<const DistanceField> prior);
 
   /// One control cycle. Runs detection and tracking on every laser frame that is new since the
   /// last step, applies a fresh external observation to the target, updates the target's state
@@ -55,14 +65,26 @@ class Follower {
   void look_behind(const Pose2& map_T_base) noexcept;
   bool looking_behind() const noexcept { return looking_behind_; }
 
+  /// The follow law's proxemic rule (FollowTarget::proxemics) applied to a base-frame twist:
+  /// its linear part loses any component toward the followed person that comes too close.
+  Twist2 keep_off_person(const Pose2& map_T_base, const Twist2& u) const noexcept {
+    const Vec2 v = law_.proxemics(map_T_base, map_T_base.rotate_vector(u.linear()), target_);
+    const Vec2 vb = rotate(v, -map_T_base.yaw);
+    return Twist2{vb.x, vb.y, u.omega};
+  }
+
   const LegDetector& detector() const noexcept { return detector_; }
   const PersonTracker& tracker() const noexcept { return tracker_; }
   const FollowedPerson& target() const noexcept { return target_; }
   const FollowTarget& law() const noexcept { return law_; }
+  /// The last frame's candidates, after the map screening.
   const PersonCandidates& candidates() const noexcept { return candidates_; }
+  /// Candidates dropped because they lay on a mapped obstacle, since configure().
+  int dropped_mapped_candidates() const noexcept { return dropped_mapped_; }
 
  private:
   void use_external(double now, const Stamped<PersonObservation>& person) noexcept;
+  void drop_mapped_candidates() noexcept;
 
   FollowerConfig config_;
   LegDetector detector_;
@@ -70,6 +92,8 @@ class Follower {
   FollowedPerson target_;
   FollowTarget law_;
   PersonCandidates candidates_;
+  std::shared_ptr<const DistanceField> prior_;
+  int dropped_mapped_ = 0;
   std::array<double, kMaxLasers> used_stamp_{};
   double used_person_stamp_ = -1e300;
   double last_now_ = -1e300;

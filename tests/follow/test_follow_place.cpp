@@ -1,0 +1,195 @@
+// The follow law's geometry: distances measured from the footprint, the place checked in the
+// prior map (beside the person, narrowed by a wall, leading where there is no room beside them),
+// and leg candidates on mapped obstacles dropped before tracking.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+
+#include "follow/scan_sim.hpp"
+#include "walkmate/clearance/distance_field.hpp"
+#include "walkmate/clearance/footprint.hpp"
+#include "walkmate/follow/follower.hpp"
+#include "walkmate/map/occupancy_grid.hpp"
+
+namespace walkmate {
+namespace {
+
+// A free floor 20 x 10 m (5 cm cells, origin at (-10, -5)) with walls of occupied cells wherever
+// wall(p) says so.
+template <typename WallFn>
+std::shared_ptr<const DistanceField> floor_with(WallFn wall) {
+  const double res = 0.05;
+  OccupancyGrid g(400, 200, res, Pose2{-10.0, -5.0, 0.0}, Cell::free);
+  for (int r = 0; r < g.height(); ++r)
+    for (int c = 0; c < g.width(); ++c)
+      if (wall(g.cell_center(c, r))) g.set(c, r, Cell::occupied);
+  auto field = std::make_shared<DistanceField>();
+  field->build(g, true, 5.0);
+  return field;
+}
+
+// A corridor along x, free for |y| < half_width.
+std::shared_ptr<const DistanceField> corridor(double half_width) {
+  return floor_with([half_width](Vec2 p) { return std::fabs(p.y) >= half_width; });
+}
+
+// The person tracked at p walking at velocity v (a few measurements give the track its velocity).
+struct Walker {
+  PersonTracker tracker;
+  FollowedPerson target;
+  Walker(Vec2 p, Vec2 v) {
+    tracker.configure(PersonTrackerConfig{});
+    target.configure(FollowedPersonConfig{});
+    PersonCandidate z;
+    z.kind = CandidateKind::leg_pair;
+    z.position = p - v * 0.6;
+    const int id = tracker.add_confirmed(0.0, z);
+    EXPECT_TRUE(target.designate(tracker, id, 0.0));
+    for (int k = 1; k <= 6; ++k) {
+      z.position = p - v * 0.6 + v * (0.1 * k);
+      EXPECT_TRUE(tracker.update_track(id, 0.1 * k, z));
+    }
+    EXPECT_EQ(target.update(tracker, 0.6), TargetState::tracking);
+  }
+};
+
+// The place the law picks for a person at the origin walking along +x (crutch in the right hand:
+// the free side is +y), the robot standing near the person's left.
+FollowDiagnostics place_in(std::shared_ptr<const DistanceField> field, const FollowConfig& config = FollowConfig{}) {
+  Walker w({0.0, 0.0}, {0.3, 0.0});
+  FollowTarget law;
+  law.configure(config);
+  law.set_geometry(Footprint{}, std::move(field));
+  const Pose2 robot{0.5, 0.5, 0.0};
+  law.reset(robot);
+  Twist2 u;
+  EXPECT_EQ(law.compute(0.6, robot, w.target, u), Status::ok);
+  return law.diagnostics();
+}
+
+TEST(FollowPlace, BesideThePersonInAWideHall) {
+  const FollowConfig c;
+  const FollowDiagnostics d = place_in(corridor(4.0));
+  EXPECT_EQ(d.place_kind, FollowPlace::beside);
+  EXPECT_NEAR(d.place.x, c.ahead_m, 0.02);  // the tracker's estimate is a few cm off the origin
+  EXPECT_NEAR(d.place.y, c.lateral_m, 0.02);
+  // With no map every place is usable: the same one.
+  const FollowDiagnostics n = place_in(nullptr);
+  EXPECT_EQ(n.place_kind, FollowPlace::beside);
+  EXPECT_NEAR(norm(n.place - d.place), 0.0, 1e-9);
+}
+
+TEST(FollowPlace, NarrowsTowardThePersonBesideAWallAndKeepsItsDistance) {
+  // A 2.6 m corridor with the person on its centre line: 1.0 m to the side does not leave
+  // place_clearance (0.35 m) to the wall at 1.3 m, a narrower offset does.
+  const FollowConfig c;
+  const auto field = corridor(1.3);
+  const FollowDiagnostics d = place_in(field);
+  EXPECT_EQ(d.place_kind, FollowPlace::narrowed);
+  EXPECT_GE(field->distance(d.place), c.place_clearance_m);
+  EXPECT_LT(d.place.y, c.lateral_m);
+  EXPECT_GE(d.place.y, c.min_lateral_m - 0.02);
+  EXPECT_GT(d.place.x, c.ahead_m);  // further ahead instead ...
+  EXPECT_NEAR(norm(d.place), std::hypot(c.ahead_m, c.lateral_m), 0.03);  // ... at the same distance
+}
+
+TEST(FollowPlace, LeadsOnThePersonsLineWhereThereIsNoRoomBesideThem) {
+  // A 1.4 m corridor: not even min_lateral fits beside the person; the robot leads.
+  const FollowConfig c;
+  const auto field = corridor(0.7);
+  const FollowDiagnostics d = place_in(field);
+  EXPECT_EQ(d.place_kind, FollowPlace::leading);
+  EXPECT_NEAR(d.place.y, 0.0, 0.03);
+  EXPECT_NEAR(d.place.x, std::hypot(c.ahead_m, c.lateral_m), 0.03);
+  EXPECT_GE(field->distance(d.place), c.place_clearance_m);
+}
+
+TEST(FollowPlace, NeverBehindAWallFromThePerson) {
+  // A thin wall 0.5 m to the person's left, with free floor beyond it where the configured
+  // place lies: that place is free but out of the person's sight. No place on the left is in
+  // sight and there is no room ahead either (a wall 0.6 m ahead): the last usable place holds.
+  const auto field = floor_with([](Vec2 p) {
+    return (p.y >= 0.45 && p.y <= 0.55) || (p.x >= 0.6 && p.x <= 0.7) || std::fabs(p.y) >= 4.0;
+  });
+  const FollowDiagnostics d = place_in(field);
+  EXPECT_EQ(d.place_kind, FollowPlace::held);
+}
+
+TEST(FollowPlace, FootprintDistanceMatchesTheShell) {
+  // Against a brute-force distance to Pepper's shell polygon, from points all round it.
+  FollowTarget law;
+  law.configure(FollowConfig{});
+  const Footprint fp;
+  law.set_geometry(fp, nullptr);
+  const Pose2 robot{1.0, -2.0, 0.7};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), range(0.0, 2.0);
+  const std::vector<Vec2>& v = fp.vertices();
+  for (int i = 0; i < 500; ++i) {
+    const Vec2 q = robot.transform(rotate({range(rng), 0.0}, angle(rng)));
+    double brute = 1e9;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const Vec2 a = robot.transform(v[k]), b = robot.transform(v[(k + 1) % v.size()]);
+      for (int s = 0; s <= 2000; ++s) brute = std::min(brute, norm(q - (a + (b - a) * (s / 2000.0))));
+    }
+    const double d = law.footprint_distance(robot, q);
+    if (fp.contains(rotate(q - robot.position(), -robot.yaw))) {
+      EXPECT_EQ(d, 0.0);
+    } else {
+      EXPECT_NEAR(d, brute, 1e-3);
+    }
+  }
+}
+
+TEST(FollowerMapScreen, LegCandidatesOnMappedObstaclesAreNotPeople) {
+  // A door frame's two posts (drawn in the map) look like a pair of legs to the lasers; the
+  // person stands in free floor beside them. Only the person is tracked.
+  const Vec2 post_a{1.2, 0.35}, post_b{1.2, 0.55};
+  const auto field = floor_with([&](Vec2 p) { return norm(p - post_a) < 0.06 || norm(p - post_b) < 0.06; });
+  const SensorLayout layout = pepper_sensor_layout();
+  Follower follower;
+  follower.configure(layout, FollowerConfig{});
+  follower.set_geometry(Footprint{}, field);
+  const Pose2 robot{0.0, 0.0, 0.0};
+  const Vec2 person{1.4, -0.6};
+  test::Scene scene;
+  scene.circles.push_back({post_a, 0.06});
+  scene.circles.push_back({post_b, 0.06});
+  scene.circles.push_back({person + Vec2{0.0, 0.1}, 0.06});
+  scene.circles.push_back({person - Vec2{0.0, 0.1}, 0.06});
+  SensorFrame frame;
+  Twist2 u;
+  for (int k = 0; k < 20; ++k) {
+    const double t = 0.15 * k;
+    test::fill_frame(frame, layout, robot, scene, t);
+    (void)follower.step(t, robot, frame, Stamped<PersonObservation>{}, u);
+  }
+  EXPECT_GT(follower.dropped_mapped_candidates(), 0);
+  int near_person = 0, near_posts = 0;
+  for (int i = 0; i < follower.tracker().count(); ++i) {
+    const PersonTrack& t = follower.tracker().track(i);
+    if (!t.confirmed()) continue;
+    near_person += norm(t.position - person) < 0.3 ? 1 : 0;
+    near_posts += norm(t.position - 0.5 * (post_a + post_b)) < 0.4 ? 1 : 0;
+  }
+  EXPECT_EQ(near_person, 1);
+  EXPECT_EQ(near_posts, 0);
+  // Without the map the posts are a person too: the screen is what drops them.
+  Follower blind;
+  blind.configure(layout, FollowerConfig{});
+  for (int k = 0; k < 20; ++k) {
+    const double t = 0.15 * k;
+    test::fill_frame(frame, layout, robot, scene, t);
+    (void)blind.step(t, robot, frame, Stamped<PersonObservation>{}, u);
+  }
+  int posts_blind = 0;
+  for (int i = 0; i < blind.tracker().count(); ++i) {
+    const PersonTrack& t = blind.tracker().track(i);
+    posts_blind += t.confirmed() && norm(t.position - 0.5 * (post_a + post_b)) < 0.4 ? 1 : 0;
+  }
+  EXPECT_EQ(posts_blind, 1);
+}
+
+}  // namespace
+}  // namespace walkmate
