@@ -62,6 +62,26 @@ bool stop_zone_holds(bool holding, const LocalClearanceMap& clearance, const Pla
   return lane.hit && clearance.unmapped_age(lane.obstacle_point, 0.15) < kAppearedS;
 }
 
+// Follow mode's corridor suggestion. The follow law already heads for its place at the person's
+// pace; the corridor (planned to that place, round live obstacles and walls) only steers when
+// the straight way there is blocked, i.e. when the path is a detour (longer than the straight
+// line by kDetourM): then it leads along its carrot at the law's pace before the proxemic rule
+// (pace_mps: a straight way that runs into the person is cut to nothing by the rule, the detour
+// goes round), with the law's turn (which keeps the person in a side laser). Otherwise the
+// corridor's carrot, a point on the straight line to where the place was, would only lag the
+// moving place.
+Twist2 follow_suggestion(const Corridor& corridor, const Pose2& map_T_base, const Twist2& u_h, double pace) noexcept {
+  constexpr double kDetourM = 0.15;
+  CorridorProjection pr;
+  if (!(pace > 1e-6) || !project(corridor, map_T_base.position(), pr)) return u_h;
+  const double left = corridor.length - pr.s;
+  if (left <= norm(corridor.goal.position() - map_T_base.position()) + kDetourM) return u_h;
+  const Vec2 carrot = suggest(corridor, map_T_base, 1.0).linear();
+  if (!(norm(carrot) > 1e-6)) return u_h;
+  const Vec2 dir = normalized(carrot);
+  return Twist2{dir.x * pace, dir.y * pace, u_h.omega};
+}
+
 // The blend sees the planner-level limits and the patient's options; one source of truth each.
 BlendConfig effective_blend(const SharedControllerConfig& c) {
   BlendConfig b = c.blend;
@@ -162,16 +182,21 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
   if (std::string e = m.blender.configure(effective_blend(config)); !e.empty()) throw InputError("", "", "", e);
   m.footprint = Footprint(config.footprint);
   m.clearance.configure(config.clearance, m.footprint, config.layout, m.prior.get());
+  // One distance field of the prior map, for the planner and the follow law's places.
+  std::shared_ptr<DistanceField> field;
+  if (m.prior && (config.use_planner || config.mode == ControlMode::follow)) {
+    field = std::make_shared<DistanceField>();
+    field->build(*m.prior, true, 5.0);
+  }
   if (config.mode == ControlMode::follow) {
     m.follower.configure(config.layout, config.follower);
+    m.follower.set_geometry(m.footprint, field);
   } else {
     m.intent.configure(config.intent, config.patient);
   }
   m.corridor = Corridor{};
   if (config.use_planner && m.prior) {
     m.planner.configure(effective_planning(config));
-    auto field = std::make_shared<DistanceField>();
-    field->build(*m.prior, true, 5.0);
     m.planner.set_map(m.prior, field);
     if (config.inline_planning) {
       m.planner.start_inline();
@@ -273,12 +298,21 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   }
 
   // 4. The corridor: tell the worker where we are and what the person wants; take its newest.
+  // Follow mode asks for a corridor to the follow law's place beside the person while it has
+  // one (tracking), and steers with it only where the straight way is blocked (see
+  // follow_suggestion()).
   Twist2 u_c;
   bool corridor_valid = false;
-  // Follow mode leans on the follow law's own place beside the person: the corridor's carrot
-  // (which R_c(d) ~ 0 beside walls would make dominant) does not know where the person walks.
-  if (m.config.use_planner && m.prior && pose_ok && m.config.mode != ControlMode::follow) {
-    m.planner.request(PlanRequest{map_T_base, map_T_base.rotate_vector(u_h.linear()), in.now});
+  const bool follow = m.config.mode == ControlMode::follow;
+  const bool follow_place = follow && m.follower.target().state() == TargetState::tracking && is_ok(mode_status);
+  if (m.config.use_planner && m.prior && pose_ok && (!follow || follow_place)) {
+    PlanRequest request{map_T_base, map_T_base.rotate_vector(u_h.linear()), in.now};
+    if (follow) {
+      const FollowDiagnostics& fd = m.follower.law().diagnostics();
+      request.has_goal = true;
+      request.goal = Pose2{fd.place.x, fd.place.y, fd.heading_rad};
+    }
+    m.planner.request(request);
     if (m.config.inline_planning && in.now - m.last_inline_plan >= m.config.inline_planning_period_s) {
       // Simulation only (see the config): the worker's job on this thread, not timed as the step's.
       const auto p0 = std::chrono::steady_clock::now();
@@ -287,7 +321,13 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
       m.last_inline_plan = in.now;
     }
     corridor_valid = m.planner.latest(m.corridor);
-    if (corridor_valid) u_c = suggest(m.corridor, map_T_base, pace);
+    if (corridor_valid && follow) {
+      // The detour keeps the follow law's distance to the person (only a component toward
+      // them is removed, so going round them stays).
+      u_c = m.follower.keep_off_person(map_T_base, follow_suggestion(m.corridor, map_T_base, u_h, m.follower.law().diagnostics().pace_mps));
+    } else if (corridor_valid) {
+      u_c = suggest(m.corridor, map_T_base, pace);
+    }
     det.planner_status = m.planner.status();
   }
   if (!corridor_valid) {

@@ -61,6 +61,7 @@ struct CorridorPlanner::Impl {
   Corridor current;               // the corridor last published (size 0: none)
   std::vector<Pose2> current_path;
   Clock::time_point last_failure{};
+  Vec2 failed_goal{1e300, 1e300};  // goal mode: the goal of the last failed plan
   std::uint64_t sequence = 0;
 
   void run(CorridorPlanner& owner);
@@ -68,6 +69,7 @@ struct CorridorPlanner::Impl {
   void publish(CorridorPlanner& owner, Status s, const PlannedPath* path, const Pose2& goal, bool final_goal);
   bool plan_route(const PlanRequest& req, PlannedPath& out, Pose2& goal, bool& final_goal);
   bool plan_intent(const PlanRequest& req, PlannedPath& out, Pose2& goal);
+  void iterate_goal(CorridorPlanner& owner, const PlanRequest& req, bool map_touches, bool live_touches);
   bool take_live(Vec2& box_lo, Vec2& box_hi);
 };
 
@@ -320,6 +322,42 @@ bool CorridorPlanner::Impl::plan_intent(const PlanRequest& req, PlannedPath& out
   return out.status == Status::ok;
 }
 
+void CorridorPlanner::Impl::iterate_goal(CorridorPlanner& owner, const PlanRequest& req, bool map_touches, bool live_touches) {
+  // Goal mode: the goal moves with the person, so the corridor is replanned when it moved away
+  // from the one planned to, when the map or the live obstacles changed across it (an invalid
+  // one is replaced at once), or when the base left it. Near the goal there is nothing to plan.
+  const Vec2 base = req.map_T_base.position();
+  bool replan = current.size == 0 || norm(current.goal.position() - req.goal.position()) > config.goal_replan_distance;
+  bool invalid = false;
+  if (!replan && (map_touches || live_touches)) {
+    invalid = !planner.path_valid(current_path);
+    replan = invalid;
+  }
+  CorridorProjection pr;
+  if (!replan && project(current, base, pr) && std::fabs(pr.lateral) > config.max_deviation) replan = true;
+  if (!replan) return;
+  if (current.size == 0 && !invalid && Clock::now() - last_failure < std::chrono::milliseconds(250) &&
+      norm(failed_goal - req.goal.position()) <= config.goal_replan_distance) {
+    return;  // after a failure, retry when the goal moved or 0.25 s later
+  }
+  PlannedPath path = planner.plan(req.map_T_base, req.goal);
+  const bool ok = path.status == Status::ok;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++stats.plans;
+    if (!ok) ++stats.failures;
+    if (map_touches) ++stats.map_replans;
+    if (live_touches && !map_touches) ++stats.live_replans;
+    if (invalid) ++stats.invalid_replans;
+    stats.last_planning_time = path.planning_time;
+  }
+  if (!ok) {
+    last_failure = Clock::now();
+    failed_goal = req.goal.position();
+  }
+  publish(owner, ok ? Status::ok : path.status, ok ? &path : nullptr, req.goal, false);
+}
+
 void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& req) {
   // 1. Pick up map and route changes.
   bool map_changed = false, touches = false, route_changed = false;
@@ -359,6 +397,11 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
       (current.size == 0 || planning_detail::box_touches_corridor(current, live_changed_lo, live_changed_hi, circumscribed));
   if (!is_finite(req.map_T_base)) return;
   const Vec2 base = req.map_T_base.position();
+  // A request's own goal (follow mode's place) comes before the route.
+  if (req.has_goal && is_finite(req.goal)) {
+    iterate_goal(owner, req, map_changed && touches, live_touches);
+    return;
+  }
   const bool route_mode = !worker_route.empty();
 
   // 2. Route progress.

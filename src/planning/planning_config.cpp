@@ -68,6 +68,7 @@ std::string check(const PlanningConfig& c) {
   if (c.route_points_ahead < 1 || c.route_points_ahead > 8)
     return fail("route_points_ahead", c.route_points_ahead, "must be in [1, 8]");
   if (!positive(c.max_deviation)) return fail("max_deviation", c.max_deviation, "must be > 0");
+  if (!positive(c.goal_replan_distance)) return fail("goal_replan_distance", c.goal_replan_distance, "must be > 0");
   if (!non_negative(c.replan_before_end)) return fail("replan_before_end", c.replan_before_end, "must be >= 0");
   if (!positive(c.corridor_spacing) || c.corridor_spacing > 5.0)
     return fail("corridor_spacing", c.corridor_spacing, "must be in (0, 5] m");

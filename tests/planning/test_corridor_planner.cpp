@@ -178,4 +178,64 @@ TEST(CorridorPlanner, HandOffIsConsistentUnderConcurrentReads) {
   EXPECT_GE(distinct, 1u);  // the worker kept publishing while the step read
 }
 
+TEST(CorridorPlanner, GoalModeLeadsToAMovingGoalBeforeTheRoute) {
+  // Follow mode's request: a goal (the place beside the walking person) that moves. The corridor
+  // leads there, not along the route that is set, and follows the goal when it moves further
+  // than goal_replan_distance; a smaller move keeps the corridor.
+  const auto m = test::load_map("g4s_office");
+  Vec2 a, b;
+  pick_pair(m, a, b);
+  CorridorPlanner planner;
+  planner.configure(config());
+  planner.set_map(m.grid, m.field);
+  planner.set_route({{b.x, b.y, 0.0}});  // the therapist's route: the goal comes first
+  planner.start();
+  // A goal 2 m from a along the grid's shortest path toward b (so that it is reachable).
+  const GridSearch gs(*m.grid, *m.field,
+                      grid_required_distance(circumscribed_radius(config().footprint), config().safety_margin, m.grid->resolution()));
+  const GridPath route = gs.search(a, b);
+  ASSERT_TRUE(route.found);
+  Vec2 g = route.points.back();
+  for (const Vec2& p : route.points) {
+    if (norm(p - a) >= 2.0) {
+      g = p;
+      break;
+    }
+  }
+  PlanRequest req{{a.x, a.y, 0.0}, {}, 0.0};
+  req.has_goal = true;
+  req.goal = {g.x, g.y, 0.0};
+  Corridor c;
+  ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(c); }));
+  EXPECT_LT(norm(c.points[c.size - 1].pose.position() - g), 1e-9);
+  EXPECT_LT(norm(c.goal.position() - g), 1e-9);
+  EXPECT_FALSE(c.goal_is_final);
+  EXPECT_LT(c.length, norm(g - a) + 1.0);  // to the goal, not on to the route's end
+  // A small move of the goal (0.1 m): the corridor stays.
+  const std::uint64_t first = c.sequence;
+  PlanRequest nudged = req;
+  nudged.goal = {g.x + 0.1, g.y, 0.0};
+  for (int i = 0; i < 20; ++i) {
+    planner.request(nudged);
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_TRUE(planner.latest(c));
+  EXPECT_EQ(c.sequence, first);
+  // The goal walks on along the route (1 m further): a new corridor leads to it.
+  Vec2 g2 = g;
+  for (const Vec2& p : route.points) {
+    if (norm(p - a) >= 3.0) {
+      g2 = p;
+      break;
+    }
+  }
+  ASSERT_GT(norm(g2 - g), config().goal_replan_distance);
+  PlanRequest moved = req;
+  moved.goal = {g2.x, g2.y, 0.0};
+  ASSERT_TRUE(test::wait_for(planner, moved, [&] { return planner.latest(c) && c.sequence > first; }));
+  EXPECT_LT(norm(c.points[c.size - 1].pose.position() - g2), 1e-9);
+  EXPECT_EQ(planner.status(), Status::ok);
+  planner.stop();
+}
+
 }  // namespace walkmate

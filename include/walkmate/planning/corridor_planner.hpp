@@ -1,7 +1,7 @@
 #pragma once
 // The corridor planner (issue 8): a worker thread that keeps a corridor from the base towards
-// the therapist's route (when one is set) or towards a look-ahead point in the direction of the
-// person's push, replanning when the map changes across the corridor, when the corridor becomes
+// the therapist's route (when one is set), towards a goal the step gives (follow mode's place)
+// or towards a look-ahead point in the direction of the person's push, replanning when the map changes across the corridor, when the corridor becomes
 // invalid, when the base leaves it or nears its end, or when the push turns away from it.
 //
 // Live obstacles (laser hits the map lacks: a chair, a person standing) come from the step too,
@@ -31,6 +31,11 @@ struct PlanRequest {
   Pose2 map_T_base;         ///< current base pose (map frame)
   Vec2 intent_velocity;     ///< the person's push as a planar velocity in the map frame (m/s)
   double stamp = 0.0;       ///< step time (s)
+  /// Goal mode (before any route): the corridor leads to this pose instead of along the push, and
+  /// is replanned when it moves by goal_replan_distance. Follow mode asks for its place beside
+  /// the walking person, which moves with them.
+  bool has_goal = false;
+  Pose2 goal{};
 };
 
 /// Counters of the worker, for diagnostics and tests.

@@ -76,6 +76,9 @@ struct PlanningConfig {
   double max_deviation = 1.0;
   /// Replan when the base is within this distance of the corridor's end and the goal lies further.
   double replan_before_end = 1.5;
+  /// Goal mode (a PlanRequest with a goal: follow mode's place beside the person): replan when
+  /// the goal moved this far from the one the corridor was planned to (m).
+  double goal_replan_distance = 0.3;
 
   /// Spacing of the corridor's poses (m); longer corridors are resampled coarser to fit.
   double corridor_spacing = 0.20;
