@@ -65,11 +65,16 @@ void World::set_crowd(std::vector<ReplayedTrack> tracks, double radius) {
   crowd_radius_ = radius;
   crowd_clock_ = 0.0;
   crowd_pos_.resize(crowd_.size());
+  crowd_in_.assign(crowd_.size(), 0);
   for (std::size_t i = 0; i < crowd_.size(); ++i) crowd_pos_[i] = crowd_[i].position_at(0.0);
   crowd_now_.clear();
   crowd_now_.reserve(crowd_.size());  // step_crowd() then never allocates
-  for (const ReplayedTrack& m : crowd_) {
-    if (m.start_time() <= 0.0 && m.end_time() >= 0.0) crowd_now_.push_back({m.position_at(0.0), crowd_radius_});
+  for (std::size_t i = 0; i < crowd_.size(); ++i) {
+    const ReplayedTrack& m = crowd_[i];
+    if (m.start_time() <= 0.0 && m.end_time() >= 0.0) {
+      crowd_in_[i] = 1;
+      crowd_now_.push_back({m.position_at(0.0), crowd_radius_});
+    }
   }
 }
 
@@ -85,6 +90,18 @@ void World::step_crowd(double dt, const Polygon& footprint_map, double keep_away
   for (std::size_t i = 0; i < crowd_.size(); ++i) {
     const ReplayedTrack& m = crowd_[i];
     const Vec2 target = m.position_at(crowd_clock_);
+    if (!crowd_in_[i]) {
+      // Not in the scene yet: the member keeps to its recording, and enters only where it is
+      // not within reach of the robot (a recorded person does not appear inside or against the
+      // robot's shell: they would have walked round it on the way in). Until then it holds
+      // there, unseen.
+      if (crowd_clock_ < m.start_time()) {
+        crowd_pos_[i] = target;
+        continue;
+      }
+      if (crowd_clock_ > m.end_time() || point_polygon_distance(footprint_map, crowd_pos_[i]) < reach) continue;
+      crowd_in_[i] = 1;
+    }
     Vec2 step = target - crowd_pos_[i];
     const double max_step = (1.5 * norm(m.velocity_at(crowd_clock_)) + 0.1) * dt;
     if (norm(step) > max_step) step = normalized(step) * max_step;

@@ -137,5 +137,24 @@ TEST(CrowdWorld, WalksRoundAStandingRobotAndIsNeverPushed) {
             sim::point_polygon_distance(square({-2.4, 0.0}, 0.25), before) + 1e-9);
 }
 
+
+TEST(CrowdWorld, EntersTheSceneOnlyWhereTheRobotIsNotInTheWay) {
+  // A recording that starts (t = 2 s) where the robot stands: the member does not appear on
+  // the robot's shell. It waits, unseen, and enters once the robot has moved out of reach.
+  sim::World w(open_floor(), {});
+  w.set_crowd({straight_walk(2.0, 12.0)}, 0.25);
+  const sim::Polygon on_start = square({-3.0, 0.1}, 0.25);
+  for (int k = 0; k < 150; ++k) w.step_crowd(0.02, on_start, 0.3);  // t = 3 s: due, but blocked
+  EXPECT_TRUE(w.crowd_now().empty());
+  const sim::Polygon moved_away = square({-3.0, 2.0}, 0.25);
+  w.step_crowd(0.02, moved_away, 0.3);
+  ASSERT_EQ(w.crowd_now().size(), 1u);
+  EXPECT_GE(sim::point_polygon_distance(moved_away, w.crowd_now()[0].centre), 0.25 + 0.3);
+  // It then catches up with its recording.
+  for (int k = 0; k < 250; ++k) w.step_crowd(0.02, moved_away, 0.3);  // t = 8 s
+  ASSERT_EQ(w.crowd_now().size(), 1u);
+  EXPECT_NEAR(w.crowd_now()[0].centre.x, -3.0 + 6.0 * 0.6, 0.05);
+}
+
 }  // namespace
 }  // namespace walkmate

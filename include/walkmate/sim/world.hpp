@@ -93,6 +93,7 @@ class World {
   std::vector<ReplayedTrack> crowd_;
   double crowd_clock_ = 0.0;
   std::vector<Vec2> crowd_pos_;  // where each member is (it may be off its recording near the robot)
+  std::vector<char> crowd_in_;   // the member has entered the scene (see step_crowd())
   double crowd_radius_ = 0.25;
   std::vector<Disc> crowd_now_;  // the members present, refreshed by step_crowd()
 };
