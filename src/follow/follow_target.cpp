@@ -153,7 +153,9 @@ Status FollowTarget::compute(double now, const Pose2& map_T_base, const Followed
       u_h = follow(map_T_base, target, status);
       break;
     case TargetState::lost:
-      u_h = search(dt, map_T_base, target.estimate().position, true);
+      // Look where the person should be by now (their last pace, for a short horizon), which
+      // is also where the re-acquisition gate is: the last estimate lags a walking person.
+      u_h = search(dt, map_T_base, target.predicted_position(now), true);
       status = Status::searching_person;
       break;
     case TargetState::none:

@@ -137,6 +137,7 @@ TEST(Follower, LostPersonStopTurnTowardLastSeenIgnoreStrangerReacquire) {
   const Walk* stranger = nullptr;
   Walk stranger_walk;
   double speed_at_11 = 1.0, bearing_error_at_15 = 1.0;
+  Vec2 predicted_at_15;
   Status status_at_9 = Status::ok, status_at_15 = Status::ok;
   for (int k = 0; k <= 20 * 50; ++k) {
     const double t = 0.02 * k;
@@ -158,7 +159,9 @@ TEST(Follower, LostPersonStopTurnTowardLastSeenIgnoreStrangerReacquire) {
     if (k == 11 * 50) speed_at_11 = loop.base.v.speed();
     if (k == 15 * 50) {
       status_at_15 = loop.status;
-      const Vec2 to = last_seen - loop.base.pose.position();
+      // Where the person should be: the last seen position carried on at their pace.
+      predicted_at_15 = loop.follower.target().predicted_position(t);
+      const Vec2 to = predicted_at_15 - loop.base.pose.position();
       bearing_error_at_15 = std::fabs(wrap_angle(std::atan2(to.y, to.x) - loop.base.pose.yaw));
     }
     if (t > 12.5 && t < 16.0) {
@@ -172,7 +175,8 @@ TEST(Follower, LostPersonStopTurnTowardLastSeenIgnoreStrangerReacquire) {
   EXPECT_EQ(status_at_9, Status::searching_person);
   EXPECT_LT(speed_at_11, 0.01);          // slowed down and stopped
   EXPECT_EQ(status_at_15, Status::searching_person);
-  EXPECT_LT(bearing_error_at_15, 0.15);  // and turned to face where the person was last seen
+  EXPECT_LT(bearing_error_at_15, 0.15);  // and turned to face where the person should be by now,
+  EXPECT_LT(norm(predicted_at_15 - back), 0.3);  // which is where they turn up again
   // Found again where it was expected: followed (standing: waiting), not searching.
   EXPECT_EQ(loop.follower.target().state(), TargetState::tracking);
   EXPECT_NE(loop.status, Status::searching_person);

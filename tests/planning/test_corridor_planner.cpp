@@ -22,11 +22,24 @@ PlanningConfig config() {
 }
 
 
+// The grid search over m with the footprint's required clearance.
+GridSearch grid_search(const test::LoadedMap& m) {
+  const PlanningConfig cfg;
+  return GridSearch(*m.grid, *m.field,
+                    grid_required_distance(circumscribed_radius(cfg.footprint), cfg.safety_margin, m.grid->resolution()));
+}
+
+// The planner on m with a one-point route to b, started.
+void start_with_route(CorridorPlanner& planner, const test::LoadedMap& m, Vec2 b) {
+  planner.configure(config());
+  planner.set_map(m.grid, m.field);
+  planner.set_route({{b.x, b.y, 0.0}});
+  planner.start();
+}
+
 // Two traversable points 8-14 m apart in the same component of the map.
 void pick_pair(const test::LoadedMap& m, Vec2& a, Vec2& b) {
-  const PlanningConfig cfg;
-  const GridSearch gs(*m.grid, *m.field,
-                      grid_required_distance(circumscribed_radius(cfg.footprint), cfg.safety_margin, m.grid->resolution()));
+  const GridSearch gs = grid_search(m);
   bool have_a = false;
   for (int r = 0; r < m.grid->height(); r += 4)
     for (int c = 0; c < m.grid->width(); c += 4) {
@@ -49,10 +62,7 @@ TEST(CorridorPlanner, RouteCorridorAndReplanAfterTheCorridorIsBlocked) {
   Vec2 a, b;
   pick_pair(m, a, b);
   CorridorPlanner planner;
-  planner.configure(config());
-  planner.set_map(m.grid, m.field);
-  planner.set_route({{b.x, b.y, 0.0}});
-  planner.start();
+  start_with_route(planner, m, b);
   const PlanRequest req{{a.x, a.y, 0.0}, {}, 0.0};
   Corridor c;
   ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.latest(c); }));
@@ -186,14 +196,9 @@ TEST(CorridorPlanner, GoalModeLeadsToAMovingGoalBeforeTheRoute) {
   Vec2 a, b;
   pick_pair(m, a, b);
   CorridorPlanner planner;
-  planner.configure(config());
-  planner.set_map(m.grid, m.field);
-  planner.set_route({{b.x, b.y, 0.0}});  // the therapist's route: the goal comes first
-  planner.start();
+  start_with_route(planner, m, b);  // the therapist's route: the goal comes first
   // A goal 2 m from a along the grid's shortest path toward b (so that it is reachable).
-  const GridSearch gs(*m.grid, *m.field,
-                      grid_required_distance(circumscribed_radius(config().footprint), config().safety_margin, m.grid->resolution()));
-  const GridPath route = gs.search(a, b);
+  const GridPath route = grid_search(m).search(a, b);
   ASSERT_TRUE(route.found);
   Vec2 g = route.points.back();
   for (const Vec2& p : route.points) {

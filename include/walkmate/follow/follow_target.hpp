@@ -112,8 +112,10 @@ class FollowTarget {
   /// The desired base twist u_h (base frame) for this cycle, given the target manager's state:
   ///  - tracking: ok while following, waiting_for_person when the person stands (or lags
   ///    behind the band) and the robot waits;
-  ///  - lost: searching_person, decelerating to a stop, then turning toward the last seen
-  ///    position; following resumes when the target is tracked again;
+  ///  - lost: searching_person, decelerating to a stop, then turning toward where the person
+  ///    should be by now (FollowedPerson::predicted_position: the last seen position carried
+  ///    on at their last pace for a short horizon); following resumes when the target is
+  ///    tracked again;
   ///  - none: searching_person with a decelerating stop (nobody to follow).
   /// input_invalid_time for a non-finite or backward now, input_invalid_odometry for a
   /// non-finite pose (both with a zero twist).
