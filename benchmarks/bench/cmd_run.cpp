@@ -1,4 +1,4 @@
-// walkmate-bench run PATH... --out DIR [--jobs N] [--controller NAME...]: runs scenarios through
+// walkmate-bench run PATH... --out DIR [--jobs N] [--controller NAME...] [--seeds N]: runs scenarios through
 // the simulator, writes DIR/results.json and a picture per scenario, prints a summary table.
 // Exit status (spec): 0 all ran and met their expect, 1 some missed it, 2 some could not run.
 #include <unistd.h>
@@ -16,7 +16,7 @@
 namespace walkmate::bench {
 
 int run_suite(const std::vector<std::string>& paths, const std::string& out_dir, int jobs,
-              const std::vector<std::string>& controllers) {
+              const std::vector<std::string>& controllers, int seeds) {
   for (const std::string& c : controllers) {
     const auto names = controller_names();
     if (std::find(names.begin(), names.end(), c) == names.end()) {
@@ -32,6 +32,7 @@ int run_suite(const std::vector<std::string>& paths, const std::string& out_dir,
   options.controllers = controllers;
   options.jobs = jobs;
   options.out_dir = out_dir;
+  options.seeds = seeds;
   const bool tty = isatty(fileno(stderr)) != 0;
   options.on_file_done = [tty](std::size_t done, std::size_t total, const std::vector<ScenarioResult>& rows) {
     if (!tty) return;
@@ -68,11 +69,13 @@ void add_run_command(CLI::App& app, int* exit_code) {
   auto out = std::make_shared<std::string>();
   auto jobs = std::make_shared<int>(1);
   auto controllers = std::make_shared<std::vector<std::string>>();
+  auto seeds = std::make_shared<int>(1);
   cmd->add_option("PATH", *paths, "scenario files, or folders searched for *.yaml")->required();
   cmd->add_option("--out", *out, "output folder (results.json, pictures)")->required();
   cmd->add_option("--jobs,-j", *jobs, "scenario files run in parallel")->check(CLI::Range(1, 256));
   cmd->add_option("--controller", *controllers, "controllers to run each scenario with (default: per mode)");
-  cmd->callback([=] { *exit_code = run_suite(*paths, *out, *jobs, *controllers); });
+  cmd->add_option("--seeds", *seeds, "runs per scenario, with seeds seed, seed + 1, ... (default 1)")->check(CLI::Range(1, 1000));
+  cmd->callback([=] { *exit_code = run_suite(*paths, *out, *jobs, *controllers, *seeds); });
 }
 
 }  // namespace walkmate::bench

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "walkmate/bench/svg.hpp"
@@ -19,9 +20,11 @@ namespace {
 
 std::string file_stem(const std::string& f) { return std::filesystem::path(f).stem().string(); }
 
-std::string picture_name(const std::string& scenario_name, const std::string& controller, bool several) {
+std::string picture_name(const std::string& scenario_name, const std::string& controller, bool several,
+                         std::optional<std::uint64_t> seed) {
   std::string n = scenario_name;
   if (several) n += "__" + controller;
+  if (seed) n += "__seed" + std::to_string(*seed);
   for (char& c : n) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) c = '_';
   }
@@ -77,23 +80,33 @@ ScenarioResult run_with(const Scenario& s, const sim::Simulation& simulation, co
 std::vector<ScenarioResult> run_file(const std::string& file, const RunOptions& options) {
   std::vector<ScenarioResult> rows;
   Scenario s;
-  std::unique_ptr<sim::Simulation> simulation;
   try {
     s = load_scenario(file);
-    simulation = std::make_unique<sim::Simulation>(s);
   } catch (const std::exception& e) {
     rows.push_back(error_row(file, e.what()));
     return rows;
   }
   std::vector<std::string> controllers = options.controllers;
   if (controllers.empty()) controllers.push_back(default_controller(s));
-  for (const std::string& c : controllers) {
-    std::string picture, path;
-    if (options.pictures && !options.out_dir.empty()) {
-      picture = picture_name(s.name, c, controllers.size() > 1);
-      path = (std::filesystem::path(options.out_dir) / picture).string();
+  const std::uint64_t first_seed = s.seed;
+  const int seeds = std::max(1, options.seeds);
+  for (int k = 0; k < seeds; ++k) {
+    s.seed = first_seed + static_cast<std::uint64_t>(k);
+    std::unique_ptr<sim::Simulation> simulation;
+    try {
+      simulation = std::make_unique<sim::Simulation>(s);
+    } catch (const std::exception& e) {
+      rows.push_back(error_row(file, e.what()));
+      return rows;
     }
-    rows.push_back(run_with(s, *simulation, c, path, &picture));
+    for (const std::string& c : controllers) {
+      std::string picture, path;
+      if (options.pictures && !options.out_dir.empty()) {
+        picture = picture_name(s.name, c, controllers.size() > 1, seeds > 1 ? std::optional<std::uint64_t>(s.seed) : std::nullopt);
+        path = (std::filesystem::path(options.out_dir) / picture).string();
+      }
+      rows.push_back(run_with(s, *simulation, c, path, &picture));
+    }
   }
   return rows;
 }

@@ -148,3 +148,29 @@ TEST(BenchRunner, UnknownControllerIsAnErrorRow) {
   ASSERT_TRUE(r.error);
   EXPECT_NE(r.error->find("no_such_controller"), std::string::npos);
 }
+
+TEST(BenchRunner, SeedsRunEachScenarioWithConsecutiveSeeds) {
+  // --seeds 3: every file three times, with the file's seed, +1, +2, each with its own picture;
+  // a run with one of those seeds alone gives the same figures.
+  const fs::path dir = temp_dir("seeds");
+  const std::string file = short_copy(dir, "seeded", 6.0);
+  RunOptions options;
+  options.controllers = {"non_assisted"};
+  options.out_dir = (dir / "out").string();
+  options.seeds = 3;
+  const std::vector<ScenarioResult> rows = run_scenarios({file}, options);
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_TRUE(rows[i].metrics) << (rows[i].error ? *rows[i].error : "");
+    EXPECT_EQ(rows[i].seed, 3u + i);
+    EXPECT_EQ(rows[i].picture, "seeded__seed" + std::to_string(3 + i) + ".svg");
+    EXPECT_TRUE(fs::exists(dir / "out" / rows[i].picture));
+  }
+  EXPECT_NE(rows[0].metrics->path_length_m, rows[1].metrics->path_length_m) << "different draws";
+  Scenario s = load_scenario(file);
+  s.seed = 4;
+  const ScenarioResult alone = run_one(s, "non_assisted");
+  ASSERT_TRUE(alone.metrics);
+  EXPECT_EQ(alone.metrics->path_length_m, rows[1].metrics->path_length_m);
+  EXPECT_EQ(alone.metrics->steps, rows[1].metrics->steps);
+}

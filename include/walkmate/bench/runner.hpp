@@ -52,6 +52,9 @@ struct RunOptions {
   std::vector<std::string> controllers;  ///< empty: default_controller() per scenario
   int jobs = 1;                          ///< scenario files run in parallel
   std::string out_dir;                   ///< where pictures go (empty: none)
+  /// Each scenario runs this many times, with seeds seed, seed + 1, ... (the file's seed first):
+  /// a success rate over the simulator's random draws rather than one draw.
+  int seeds = 1;
   bool pictures = true;
   /// Called (under a lock) after each file: done, total, the rows of that file.
   std::function<void(std::size_t, std::size_t, const std::vector<ScenarioResult>&)> on_file_done;
