@@ -82,6 +82,27 @@ Twist2 follow_suggestion(const Corridor& corridor, const Pose2& map_T_base, cons
   return Twist2{dir.x * pace, dir.y * pace, u_h.omega};
 }
 
+// Follow mode walks among people the tracker knows, also where the lasers do not see them
+// (Pepper's blind rear wedge and the gaps between its three lasers, where a passer-by sliding
+// round the base was touched): a tracked passer-by's predicted body, while its track is fresh,
+// is the nearest obstacle when it is nearer than what the lasers show. d and n_base (unit,
+// base frame, toward the obstacle) are replaced then. Allocation-free.
+void nearer_tracked_passer_by(const Follower& follower, const FollowerConfig& config, double now, const Pose2& map_T_base,
+                              double& d, Vec2& n_base) noexcept {
+  const PersonTracker& people = follower.tracker();
+  const int target_id = follower.target().track_id();
+  for (int i = 0; i < people.count(); ++i) {
+    const PersonTrack& t = people.track(i);
+    if (!t.confirmed() || t.id == target_id || now - t.last_update_s > config.passer_by_coast_s) continue;
+    const Vec2 q = t.position_at(now);
+    const double dist = follower.law().footprint_distance(map_T_base, q) - config.passer_by_radius_m;
+    if (dist < d && norm(q - map_T_base.position()) > 1e-6) {
+      d = dist;
+      n_base = rotate(normalized(q - map_T_base.position()), -map_T_base.yaw);
+    }
+  }
+}
+
 // The blend sees the planner-level limits and the patient's options; one source of truth each.
 BlendConfig effective_blend(const SharedControllerConfig& c) {
   BlendConfig b = c.blend;
@@ -256,6 +277,10 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
       n_base = rotate(c.direction, -map_T_base.yaw);
       g_base = -n_base;  // moving away from the witness point increases d fastest
     }
+  }
+  if (pose_ok && m.config.mode == ControlMode::follow) {
+    nearer_tracked_passer_by(m.follower, m.config.follower, in.now, map_T_base, d, n_base);
+    g_base = -n_base;
   }
   const double rc = m.law.value(d);
 

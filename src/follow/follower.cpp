@@ -27,6 +27,12 @@ std::string check(const FollowerConfig& c) {
   if (!(std::isfinite(c.map_gap_m) && c.map_gap_m >= 0.0 && c.map_gap_m <= 1.0)) {
     return bad("map_gap", c.map_gap_m, "must be in [0, 1] m");
   }
+  if (!(std::isfinite(c.passer_by_radius_m) && c.passer_by_radius_m >= 0.0 && c.passer_by_radius_m <= 1.0)) {
+    return bad("passer_by_radius", c.passer_by_radius_m, "must be in [0, 1] m");
+  }
+  if (!(std::isfinite(c.passer_by_coast_s) && c.passer_by_coast_s >= 0.0 && c.passer_by_coast_s <= 5.0)) {
+    return bad("passer_by_coast", c.passer_by_coast_s, "must be in [0, 5] s");
+  }
   if (!(std::isfinite(c.look_behind_turn_rad) && c.look_behind_turn_rad >= 0.0 && c.look_behind_turn_rad <= kPi)) {
     return bad("look_behind_turn", c.look_behind_turn_rad, "must be in [0, pi] rad");
   }

@@ -85,17 +85,19 @@ SuiteFigures run_suite(int seeds) {
   return f;
 }
 
-// What follow mode achieves today, as a regression floor (measured: 80-83 % success over 70
-// runs, 5-7 collision episodes, mean in band 0.87; the runs vary a little from machine to
-// machine because the planner's budget is wall-clock time). Most misses are in the
-// crowd scenes: a passer-by seen late in Pepper's laser gaps, the person lost among others.
+// What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10):
+// 86 % success, 2 collision episodes, mean in band 0.91; these 21 runs: 20 successes, 1
+// collision, mean in band 0.94, tracking error 0.07 m. Runs vary a little from machine to
+// machine because the planner's budget is wall-clock time. The misses are in the crowd scenes
+// (a passer-by pressed against the base in Pepper's laser gaps, the person lost next to
+// somebody else) and at the corner walk's right-angle turn.
 TEST(FollowClosedLoop, SevenScenariosThreeSeedsEachRegressionFloor) {
   const SuiteFigures f = run_suite(3);
-  EXPECT_GE(f.successes, 14) << "of 21";
-  EXPECT_LE(f.collisions, 5);
-  EXPECT_GE(f.mean_in_band, 0.8);
+  EXPECT_GE(f.successes, 17) << "of 21";
+  EXPECT_LE(f.collisions, 3);
+  EXPECT_GE(f.mean_in_band, 0.85);
   EXPECT_GE(f.min_distance_m, 0.25);
-  EXPECT_LE(f.wrong_person, 0.05) << "the robot must (almost) never follow somebody else";
+  EXPECT_LE(f.wrong_person, 0.02) << "the robot must (almost) never follow somebody else";
 }
 
 // Issue 9's acceptance gates. Not met yet (see the regression floor above): disabled, not

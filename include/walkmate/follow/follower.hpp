@@ -32,6 +32,11 @@ struct FollowerConfig {
   /// occupied cell) is part of the building: a person's leg is at least a sole's width off a
   /// wall, door frames and furniture legs in the map are on it.
   double map_gap_m = 0.12;
+  /// The controller's part of follow mode: a tracked passer-by (a confirmed track other than
+  /// the followed person, updated within passer_by_coast_s) counts as an obstacle of this
+  /// radius at its predicted position, also where the lasers do not see it (m, s).
+  double passer_by_radius_m = 0.25;
+  double passer_by_coast_s = 1.5;
 };
 
 /// Empty when valid; else the first message of the parts' checks.
