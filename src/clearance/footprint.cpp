@@ -90,6 +90,17 @@ bool Footprint::contains(Vec2 p) const noexcept {
   return true;
 }
 
+double Footprint::distance(Vec2 p) const noexcept {
+  if (contains(p)) return 0.0;
+  double best = 1e300;
+  for (std::size_t i = 0, n = vertices_.size(); i < n; ++i) {
+    const Vec2 a = vertices_[i], e = vertices_[(i + 1) % n] - a;
+    const double t = std::clamp(dot(p - a, e) / std::max(squared_norm(e), 1e-18), 0.0, 1.0);
+    best = std::min(best, norm(p - (a + e * t)));
+  }
+  return best;
+}
+
 double Footprint::support(Vec2 d) const noexcept {
   double best = -1e300;
   for (const Vec2 v : vertices_) best = std::max(best, dot(v, d));

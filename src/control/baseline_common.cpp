@@ -25,7 +25,9 @@ Twist2 limit_command(const Twist2& wanted, const Twist2& previous, const MotionL
 }
 
 void ClearanceEstimate::configure(const OccupancyGrid& prior_map, const BaselineConfig& config) {
-  field_.build(prior_map, true, 5.0);
+  auto field = std::make_shared<DistanceField>();  // a new one: a shared one stays as it was
+  field->build(prior_map, true, 5.0);
+  field_ = std::move(field);
   footprint_ = Footprint(config.footprint);
   layout_ = config.layout;
   timeout_ = config.sensor_timeout_s;
@@ -62,7 +64,7 @@ double ClearanceEstimate::estimate(double now, const Pose2& map_T_base, const Se
   Vec2 from_base{0.0, 0.0};
   for (const Vec2& p : outline_) {
     Vec2 g;
-    const double dp = field_.distance_and_gradient(map_T_base.transform(p), g);
+    const double dp = field_->distance_and_gradient(map_T_base.transform(p), g);
     if (dp < d) {
       d = dp;
       // The gradient points away from the obstacle: the obstacle lies against it.

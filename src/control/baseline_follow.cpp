@@ -1,17 +1,13 @@
 // The follow-mode baseline: the follow module's target twist, limited and scaled by R_c(d).
 #include "walkmate/control/baseline_controllers.hpp"
 
-#include <memory>
-
 namespace walkmate {
 
 void FollowReactiveController::configure(const BaselineConfig& config, const OccupancyGrid& prior_map) {
   config_ = config;
   follower_.configure(config.layout, config.follower);
-  auto field = std::make_shared<DistanceField>();
-  field->build(prior_map, true, 5.0);
-  follower_.set_geometry(Footprint(config.footprint), std::move(field));
   clearance_.configure(prior_map, config);
+  follower_.set_geometry(Footprint(config.footprint), clearance_.prior_field());
   law_ = ComplianceLaw(config.compliance);
   previous_ = {};
   last_now_ = -1.0;

@@ -76,9 +76,9 @@ Twist2 follow_suggestion(const Corridor& corridor, const Pose2& map_T_base, cons
   if (!(pace > 1e-6) || !project(corridor, map_T_base.position(), pr)) return u_h;
   const double left = corridor.length - pr.s;
   if (left <= norm(corridor.goal.position() - map_T_base.position()) + kDetourM) return u_h;
-  const Vec2 carrot = suggest(corridor, map_T_base, 1.0).linear();
-  if (!(norm(carrot) > 1e-6)) return u_h;
-  const Vec2 dir = normalized(carrot);
+  const Vec2 to_carrot = rotate(carrot(corridor, pr).position() - map_T_base.position(), -map_T_base.yaw);  // base frame
+  if (!(norm(to_carrot) > 1e-6)) return u_h;
+  const Vec2 dir = normalized(to_carrot);
   return Twist2{dir.x * pace, dir.y * pace, u_h.omega};
 }
 

@@ -61,20 +61,7 @@ void FollowTarget::set_geometry(const Footprint& footprint, std::shared_ptr<cons
 }
 
 double FollowTarget::footprint_distance(const Pose2& map_T_base, Vec2 p) const noexcept {
-  // Point to convex polygon (counter-clockwise, base frame): 0 inside, else the nearest edge.
-  const Vec2 q = rotate(p - map_T_base.position(), -map_T_base.yaw);
-  const std::vector<Vec2>& v = footprint_.vertices();
-  const std::size_t n = v.size();
-  bool inside = true;
-  double best = 1e300;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = v[i], b = v[(i + 1) % n];
-    const Vec2 e = b - a;
-    if (cross(e, q - a) < 0.0) inside = false;
-    const double t = std::clamp(dot(q - a, e) / std::max(squared_norm(e), 1e-18), 0.0, 1.0);
-    best = std::min(best, norm(q - (a + e * t)));
-  }
-  return inside ? 0.0 : best;
+  return footprint_.distance(rotate(p - map_T_base.position(), -map_T_base.yaw));
 }
 
 bool FollowTarget::place_usable(Vec2 person, Vec2 place) const noexcept {
@@ -96,25 +83,20 @@ Vec2 FollowTarget::choose_place(Vec2 person, double side) noexcept {
   const FollowConfig& c = config_;
   const double reach = std::hypot(c.ahead_m, c.lateral_m);
   constexpr int kSteps = 4;
-  Vec2 place;
-  for (int k = 0; k <= kSteps; ++k) {
-    const double lateral = c.lateral_m + (c.min_lateral_m - c.lateral_m) * k / kSteps;
-    const double ahead = k == 0 ? c.ahead_m : std::sqrt(std::max(0.0, reach * reach - lateral * lateral));
-    place = person + rotate(Vec2{ahead, side * lateral}, heading_);
-    if (place_usable(person, place)) {
-      diag_.place_kind = k == 0 ? FollowPlace::beside : FollowPlace::narrowed;
-      held_place_ = place;
-      have_place_ = true;
-      return place;
-    }
-  }
-  place = person + rotate(Vec2{reach, 0.0}, heading_);
-  if (place_usable(person, place)) {
-    diag_.place_kind = FollowPlace::leading;
+  auto take = [&](Vec2 place, FollowPlace kind) {
+    diag_.place_kind = kind;
     held_place_ = place;
     have_place_ = true;
     return place;
+  };
+  for (int k = 0; k <= kSteps; ++k) {
+    const double lateral = c.lateral_m + (c.min_lateral_m - c.lateral_m) * k / kSteps;
+    const double ahead = std::sqrt(std::max(0.0, reach * reach - lateral * lateral));
+    const Vec2 place = person + rotate(Vec2{ahead, side * lateral}, heading_);
+    if (place_usable(person, place)) return take(place, k == 0 ? FollowPlace::beside : FollowPlace::narrowed);
   }
+  const Vec2 leading = person + rotate(Vec2{reach, 0.0}, heading_);
+  if (place_usable(person, leading)) return take(leading, FollowPlace::leading);
   diag_.place_kind = FollowPlace::held;
   return have_place_ ? held_place_ : person + rotate(Vec2{c.ahead_m, side * c.lateral_m}, heading_);
 }
@@ -150,7 +132,7 @@ Status FollowTarget::compute(double now, const Pose2& map_T_base, const Followed
   Status status = Status::ok;
   switch (target.state()) {
     case TargetState::tracking:
-      u_h = follow(map_T_base, target, status);
+      u_h = follow(map_T_base, target.estimate(), status);
       break;
     case TargetState::lost:
       // Look where the person should be by now (their last pace, for a short horizon), which
@@ -167,26 +149,25 @@ Status FollowTarget::compute(double now, const Pose2& map_T_base, const Followed
   return status;
 }
 
-Vec2 FollowTarget::keep_off(Vec2 v, const Pose2& map_T_base, Vec2 person, double min_m, double slow_m) const noexcept {
-  // No component toward the person inside min_m (footprint to their centre); a linearly
-  // shrinking one up to slow_m.
-  const Vec2 to_person = person - map_T_base.position();
+Vec2 FollowTarget::keep_off(Vec2 v, Vec2 to_person, double d) const noexcept {
+  // No component toward the person inside proxemic_min (d: footprint to their centre); a
+  // linearly shrinking one up to the band's inner edge.
   if (!(norm(to_person) > 1e-9)) return v;
   const Vec2 n = normalized(to_person);
-  const double d = footprint_distance(map_T_base, person);
-  const double allowed = config_.max_speed_mps * std::clamp((d - min_m) / (slow_m - min_m + 1e-9), 0.0, 1.0);
+  const FollowConfig& c = config_;
+  const double allowed = c.max_speed_mps * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
   const double toward = dot(v, n);
   return toward > allowed ? v - n * (toward - allowed) : v;
 }
 
 Vec2 FollowTarget::proxemics(const Pose2& map_T_base, Vec2 v, const FollowedPerson& target) const noexcept {
   if (target.state() == TargetState::none) return v;
-  return keep_off(v, map_T_base, target.estimate().position, config_.proxemic_min_m, config_.band_min_m);
+  const Vec2 p = target.estimate().position;
+  return keep_off(v, p - map_T_base.position(), footprint_distance(map_T_base, p));
 }
 
-Twist2 FollowTarget::follow(const Pose2& map_T_base, const FollowedPerson& target, Status& status) noexcept {
+Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& person, Status& status) noexcept {
   const FollowConfig& c = config_;
-  const TargetEstimate& person = target.estimate();
   const Vec2 p = person.position, r = map_T_base.position();
   const double speed = norm(person.velocity);
   if (!heading_known_) {
@@ -220,9 +201,7 @@ Twist2 FollowTarget::follow(const Pose2& map_T_base, const FollowedPerson& targe
   }
   v = clamp_norm(v, c.max_speed_mps);
   diag_.pace_mps = norm(v);
-  // Proxemics: no approach inside proxemic_min, a linearly shrinking approach speed up to the
-  // band's inner edge.
-  v = proxemics(map_T_base, v, target);
+  v = keep_off(v, to_person, d);  // proxemics()
   // Keep the person at the side laser's bearing (on the person's side of the robot).
   double omega = 0.0;
   if (norm(to_person) > 1e-6) {

@@ -45,12 +45,16 @@ Pose2 pose_at(const Corridor& c, double s) noexcept {
   return c.points[c.size - 1].pose;
 }
 
+Pose2 carrot(const Corridor& c, const CorridorProjection& pr) noexcept {
+  return pose_at(c, std::min(c.points[c.size - 1].s, pr.s + c.carrot_distance));
+}
+
 Twist2 suggest(const Corridor& c, const Pose2& map_T_base, double pace) noexcept {
   CorridorProjection pr;
   if (!is_finite(map_T_base) || !std::isfinite(pace) || !project(c, map_T_base.position(), pr)) return {};
   const double end_s = c.points[c.size - 1].s;
-  const Pose2 carrot = pose_at(c, std::min(end_s, pr.s + c.carrot_distance));
-  const Vec2 to_carrot = carrot.position() - map_T_base.position();
+  const Pose2 target = carrot(c, pr);
+  const Vec2 to_carrot = target.position() - map_T_base.position();
   const double remaining = std::max(0.0, end_s - pr.s);
   // Slow to a stop over the last stretch; never overshoot the carrot in one second.
   double speed = std::max(0.0, pace);
@@ -58,7 +62,7 @@ Twist2 suggest(const Corridor& c, const Pose2& map_T_base, double pace) noexcept
   speed = std::min(speed, norm(to_carrot));
   const Vec2 v_base = map_T_base.inverse_transform(map_T_base.position() + normalized(to_carrot) * speed);
   const double omega =
-      std::clamp(c.yaw_gain * wrap_angle(carrot.yaw - map_T_base.yaw), -c.max_yaw_rate, c.max_yaw_rate);
+      std::clamp(c.yaw_gain * wrap_angle(target.yaw - map_T_base.yaw), -c.max_yaw_rate, c.max_yaw_rate);
   return {v_base.x, v_base.y, omega};
 }
 

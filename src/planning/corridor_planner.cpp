@@ -71,6 +71,13 @@ struct CorridorPlanner::Impl {
   bool plan_intent(const PlanRequest& req, PlannedPath& out, Pose2& goal);
   void iterate_goal(CorridorPlanner& owner, const PlanRequest& req, bool map_touches, bool live_touches);
   bool take_live(Vec2& box_lo, Vec2& box_hi);
+  /// Counts one planning attempt and why it was made.
+  struct PlanCause {
+    bool map = false, live = false, invalid = false, intent = false;
+  };
+  void count_plan(bool ok, PlanCause why, double planning_time);
+  /// After a failure the worker waits this long before it retries unprompted.
+  bool failed_recently() const { return Clock::now() - last_failure < std::chrono::milliseconds(250); }
 };
 
 namespace {
@@ -322,6 +329,17 @@ bool CorridorPlanner::Impl::plan_intent(const PlanRequest& req, PlannedPath& out
   return out.status == Status::ok;
 }
 
+void CorridorPlanner::Impl::count_plan(bool ok, PlanCause why, double planning_time) {
+  std::lock_guard<std::mutex> lock(mutex);
+  ++stats.plans;
+  if (!ok) ++stats.failures;
+  if (why.map) ++stats.map_replans;
+  if (why.live) ++stats.live_replans;
+  if (why.invalid) ++stats.invalid_replans;
+  if (why.intent) ++stats.intent_replans;
+  stats.last_planning_time = planning_time;
+}
+
 void CorridorPlanner::Impl::iterate_goal(CorridorPlanner& owner, const PlanRequest& req, bool map_touches, bool live_touches) {
   // Goal mode: the goal moves with the person, so the corridor is replanned when it moved away
   // from the one planned to, when the map or the live obstacles changed across it (an invalid
@@ -336,21 +354,12 @@ void CorridorPlanner::Impl::iterate_goal(CorridorPlanner& owner, const PlanReque
   CorridorProjection pr;
   if (!replan && project(current, base, pr) && std::fabs(pr.lateral) > config.max_deviation) replan = true;
   if (!replan) return;
-  if (current.size == 0 && !invalid && Clock::now() - last_failure < std::chrono::milliseconds(250) &&
-      norm(failed_goal - req.goal.position()) <= config.goal_replan_distance) {
+  if (current.size == 0 && !invalid && failed_recently() && norm(failed_goal - req.goal.position()) <= config.goal_replan_distance) {
     return;  // after a failure, retry when the goal moved or 0.25 s later
   }
   PlannedPath path = planner.plan(req.map_T_base, req.goal);
   const bool ok = path.status == Status::ok;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    ++stats.plans;
-    if (!ok) ++stats.failures;
-    if (map_touches) ++stats.map_replans;
-    if (live_touches && !map_touches) ++stats.live_replans;
-    if (invalid) ++stats.invalid_replans;
-    stats.last_planning_time = path.planning_time;
-  }
+  count_plan(ok, {map_touches, live_touches && !map_touches, invalid, false}, path.planning_time);
   if (!ok) {
     last_failure = Clock::now();
     failed_goal = req.goal.position();
@@ -434,8 +443,7 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
         !(current.goal_is_final && norm(current.goal.position() - base) <= config.route_reached_radius))
       replan = true;
     if (!route_mode && push >= config.min_intent_speed) {
-      const Pose2 carrot = pose_at(current, std::min(current.length, pr.s + config.carrot_distance));
-      const Vec2 along = normalized(carrot.position() - base);
+      const Vec2 along = normalized(carrot(current, pr).position() - base);
       const double angle = std::acos(std::clamp(dot(along, req.intent_velocity / push), -1.0, 1.0));
       if (squared_norm(along) > 0.0 && angle > config.intent_turn_threshold) intent_turned = replan = true;
     }
@@ -452,7 +460,7 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
   }
   if (current.size == 0 && !route_changed && !map_changed && !live_touches) {
     // After a failure, retry at most every 0.25 s unless something changed.
-    if (Clock::now() - last_failure < std::chrono::milliseconds(250)) return;
+    if (failed_recently()) return;
   }
   if (!replan) return;
   if (!route_mode && push < config.min_intent_speed) {
@@ -471,16 +479,8 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
   // (the chair was taken away) the corridor they shaped goes, however little shorter the new one.
   const bool still_near = live_lo.x <= live_hi.x && planning_detail::box_touches_corridor(current, live_lo, live_hi, circumscribed);
   const bool keep = live_only && still_near && (!ok || path.length > left - config.live_replan_gain);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    ++stats.plans;
-    if (!ok) ++stats.failures;
-    if (map_changed && touches) ++stats.map_replans;
-    if (live_touches && !(map_changed && touches) && !keep) ++stats.live_replans;
-    if (invalid) ++stats.invalid_replans;
-    if (intent_turned) ++stats.intent_replans;
-    stats.last_planning_time = path.planning_time;
-  }
+  count_plan(ok, {map_changed && touches, live_touches && !(map_changed && touches) && !keep, invalid, intent_turned},
+             path.planning_time);
   if (keep) return;  // the current corridor is still valid and about as short
   if (!ok) last_failure = Clock::now();
   publish(owner, ok ? Status::ok : path.status, ok ? &path : nullptr, goal, final_goal);

@@ -55,6 +55,8 @@ class Footprint {
   double area() const noexcept;
   /// True when the base-frame point is inside or on the polygon.
   bool contains(Vec2 base_point) const noexcept;
+  /// Distance (m) from a base-frame point to the polygon: 0 inside or on it.
+  double distance(Vec2 base_point) const noexcept;
   /// Support distance: max over the polygon of dot(v, direction) for a unit direction.
   double support(Vec2 direction) const noexcept;
 

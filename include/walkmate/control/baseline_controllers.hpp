@@ -10,6 +10,7 @@
 //   follow_reactive  follow mode: the follow module's target twist (leg tracking on the lasers)
 //                    clamped to the limits and scaled by R_c(d) like reactive.
 // configure() may allocate and throws InputError; step() is noexcept and allocation-free.
+#include <memory>
 #include <vector>
 
 #include "walkmate/clearance/distance_field.hpp"
@@ -50,9 +51,11 @@ class ClearanceEstimate {
   /// The estimate at the step's pose through the compliance law: sets out.clearance_m,
   /// out.obstacle_direction and out.compliance, and returns R_c(d).
   double compliance(const ComplianceLaw& law, const StepInput& in, StepOutput& out) const noexcept;
+  /// The prior map's distance field it measures against (shared with the follow law's places).
+  std::shared_ptr<const DistanceField> prior_field() const noexcept { return field_; }
 
  private:
-  DistanceField field_;
+  std::shared_ptr<DistanceField> field_ = std::make_shared<DistanceField>();
   Footprint footprint_;
   std::vector<Vec2> outline_;  // base frame
   SensorLayout layout_;

@@ -128,8 +128,8 @@ class FollowTarget {
   Vec2 proxemics(const Pose2& map_T_base, Vec2 v_map, const FollowedPerson& target) const noexcept;
 
  private:
-  Twist2 follow(const Pose2& map_T_base, const FollowedPerson& target, Status& status) noexcept;
-  Vec2 keep_off(Vec2 v, const Pose2& map_T_base, Vec2 person, double min_m, double slow_m) const noexcept;
+  Twist2 follow(const Pose2& map_T_base, const TargetEstimate& person, Status& status) noexcept;
+  Vec2 keep_off(Vec2 v, Vec2 to_person, double d) const noexcept;
   Twist2 search(double dt, const Pose2& map_T_base, Vec2 last_seen, bool turn) noexcept;
   double yaw_rate_toward(double yaw_error) const noexcept;
   Vec2 choose_place(Vec2 person, double side) noexcept;

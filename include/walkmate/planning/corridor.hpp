@@ -55,6 +55,8 @@ struct CorridorProjection {
 bool project(const Corridor& c, Vec2 map_p, CorridorProjection& out) noexcept;
 /// The pose at arc length s (clamped to the corridor), interpolated. Allocation-free.
 Pose2 pose_at(const Corridor& c, double s) noexcept;
+/// The carrot: the corridor's pose carrot_distance ahead of the projection, at most its end.
+Pose2 carrot(const Corridor& c, const CorridorProjection& pr) noexcept;
 
 /// The suggested motion u_c (base frame): towards a carrot carrot_distance ahead of the base's
 /// projection, at the person's pace (m/s, clamped >= 0), slowing to a stop over the last
