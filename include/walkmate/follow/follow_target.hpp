@@ -34,11 +34,13 @@ struct FollowConfig {
   /// The hand that holds the crutch; the robot walks on the other side.
   CrutchSide crutch_side = CrutchSide::right;
   /// The place relative to the person's walking direction (m, person's centre to base origin):
-  /// 0.7 ahead, 1.0 to the free side. The footprint is then about 0.95 m from the person's
-  /// centre, mid-band, the person is seen about 125 deg to the robot's side (Pepper's side laser
-  /// wedge is 70.7-130.7 deg, and the robot turns to bring them to its centre), and the robot is
-  /// off the person's path.
-  double ahead_m = 0.7;
+  /// 0.95 ahead, 1.0 to the free side. The footprint is then about 1.14 m from the person's
+  /// centre, at the band's middle (1.1 m). With 0.7 ahead (0.95 m) a person walking up to a
+  /// robot held back by a wall or a passer-by left the band within a second; over 140 seeded
+  /// follow runs success rose from 81 % to 93 % (with walk_speed below). The person is seen to
+  /// the robot's side (Pepper's side laser wedge is 70.7-130.7 deg, and the robot turns to bring
+  /// them to its centre), and the robot is off the person's path.
+  double ahead_m = 0.95;
   double lateral_m = 1.0;
   /// Beside a wall the place's side offset narrows to this (m), moving ahead to keep the
   /// distance: 0.55 leaves a hand's width between a 0.25 m person and Pepper's 0.237 m half-width.
@@ -61,9 +63,11 @@ struct FollowConfig {
   /// side: 100.7 deg is the centre of Pepper's side lasers.
   double person_bearing_rad = 1.75728;
   /// The person counts as stopped below stop_speed and as walking again above walk_speed (m/s;
-  /// hysteresis against a tracker's jitter).
-  double stop_speed_mps = 0.12;
-  double walk_speed_mps = 0.25;
+  /// hysteresis against a tracker's jitter). walk_speed is below a slow crutch walker's pace
+  /// (0.19-0.25 m/s): at 0.25 a person setting off after a rest was taken as still standing,
+  /// and the robot, holding still inside the band, let them walk up to it.
+  double stop_speed_mps = 0.08;
+  double walk_speed_mps = 0.15;
   /// Command limits (the blender applies the final ones; these keep u_h plausible).
   double max_speed_mps = 0.35;
   double max_omega_rps = 1.0;
