@@ -124,6 +124,38 @@ TEST(Follower, FollowsACrutchUserAheadToTheFreeSideAndWaitsWhenTheyStop) { follo
 // blob), so that follow mode behaves the same in the benchmark scenarios.
 TEST(Follower, FollowsASimulatedBodyTheSameWay) { follow_crutch_user(true); }
 
+TEST(Follower, GoesAlongAtOnceWhenASlowWalkerSetsOffAfterARest) {
+  // A crutch user at 0.2 m/s (the slow end of the suite's walks) stands beside the robot, then
+  // sets off. They count as walking within a second, and the robot goes along instead of
+  // holding still inside the band while they walk up to it.
+  Loop loop;
+  const Vec2 s{-0.42, -0.91};
+  const Walk person{{{0.0, s}, {6.0, s}, {21.0, s + Vec2{3.0, 0.0}}}};
+  const std::vector<const Walk*> people{&person};
+  int id = 0, walking = 0, in_band = 0;
+  double set_off = -1.0, min_d = 1e9;
+  for (int k = 0; k <= 21 * 50; ++k) {
+    const double t = 0.02 * k;
+    loop.step(t, people);
+    if (id == 0 && t >= 0.6) id = loop.follower.designate_nearest_behind(loop.base.pose, t);
+    if (id == 0 || t < 6.0) continue;
+    if (set_off < 0.0 && loop.follower.law().diagnostics().person_walking) set_off = t;
+    const double d = loop.follower.law().footprint_distance(loop.base.pose, person.at(t));
+    min_d = std::min(min_d, d);
+    if (t > 8.0) {
+      ++walking;
+      in_band += (d >= 0.7 && d <= 1.5) ? 1 : 0;
+    }
+  }
+  ASSERT_NE(id, 0);
+  std::cout << "slow walker: walking after " << set_off - 6.0 << " s, in band " << static_cast<double>(in_band) / walking
+            << ", min distance " << min_d << " m\n";
+  ASSERT_GT(set_off, 0.0) << "a 0.2 m/s walk was never taken as walking";
+  EXPECT_LT(set_off - 6.0, 1.0);
+  EXPECT_GT(min_d, 0.6);
+  EXPECT_GT(static_cast<double>(in_band) / walking, 0.95);
+}
+
 TEST(Follower, LostPersonStopTurnTowardLastSeenIgnoreStrangerReacquire) {
   Loop loop;
   const Vec2 s{-0.42, -0.91};
