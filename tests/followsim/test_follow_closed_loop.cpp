@@ -85,8 +85,10 @@ SuiteFigures run_suite(int seeds) {
   return f;
 }
 
-// What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10):
-// 93 % success, 1 collision episode, mean in band 0.92, min distance 0.39 m; these 21 runs: 19
+// What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10,
+// which its defaults were tuned on): 93 % success, 1 collision episode, mean in band 0.92, min
+// distance 0.39 m; over 210 runs on seeds 11-40: 86 %, 7 collision episodes (6 in the Willow
+// Garage crowd), mean in band 0.92, min distance 0.27 m; these 21 runs: 19
 // successes, 0 collisions, mean in band 0.93, tracking error 0.07 m. Runs vary a little from
 // machine to machine because the planner's budget is wall-clock time. The misses are in the
 // crowd scenes (a passer-by pressed against the base in Pepper's laser gaps, the person lost
