@@ -103,11 +103,18 @@ void nearer_tracked_passer_by(const Follower& follower, const FollowerConfig& co
   }
 }
 
+// R_c's parameters: the planner's, with follow mode's own midpoint (FollowerConfig).
+ComplianceParams effective_compliance(const SharedControllerConfig& c) {
+  ComplianceParams p = c.planner.compliance;
+  if (c.mode == ControlMode::follow) p.midpoint_m = c.follower.compliance_midpoint_m;
+  return p;
+}
+
 // The blend sees the planner-level limits and the patient's options; one source of truth each.
 BlendConfig effective_blend(const SharedControllerConfig& c) {
   BlendConfig b = c.blend;
   b.limits = c.planner.limits;
-  b.compliance = c.planner.compliance;
+  b.compliance = effective_compliance(c);
   b.stop_distance_m = c.planner.control.stop_distance_m;
   if (c.mode == ControlMode::follow) {
     // No contact: the patient's push mapping does not apply; the follow law moves the base
@@ -198,7 +205,7 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
   m.configured = false;
   m.config = config;
   m.prior = std::move(prior_map);
-  m.law = ComplianceLaw(config.planner.compliance);
+  m.law = ComplianceLaw(effective_compliance(config));
   if (std::string e = m.safety.configure(effective_safety(config)); !e.empty()) throw InputError("", "", "", e);
   if (std::string e = m.blender.configure(effective_blend(config)); !e.empty()) throw InputError("", "", "", e);
   m.footprint = Footprint(config.footprint);

@@ -10,6 +10,7 @@
 
 #include "follow/scan_sim.hpp"
 #include "walkmate/controller/shared_controller.hpp"
+#include "walkmate/core/compliance.hpp"
 
 namespace walkmate {
 namespace {
@@ -70,6 +71,44 @@ TEST(FollowPassersBy, ATrackedPasserByInTheBlindRearWedgeStillCounts) {
   EXPECT_GT(dot(normalized(n_hidden), normalized(to)), 0.8) << "toward the person";
   // Four seconds later the track is stale (passer_by_coast_s): nothing is assumed there.
   EXPECT_GT(d_stale, 1.0);
+}
+
+TEST(FollowCompliance, FollowModeTakesRcAtItsOwnMidpoint) {
+  // A wall 0.7 m ahead of the base origin (the footprint about 0.45 m from it), nobody around:
+  // follow mode's R_c is the planner's law with FollowerConfig::compliance_midpoint_m, the
+  // pushed modes keep the planner's (the study's M = 1 m).
+  auto grid = std::make_shared<OccupancyGrid>(200, 200, 0.05, Pose2{-5.0, -5.0, 0.0}, Cell::free);
+  for (int row = 0; row < 200; ++row) grid->set(114, row, Cell::occupied);  // x = 0.7 .. 0.75
+  for (ControlMode mode : {ControlMode::follow, ControlMode::assisted}) {
+    SharedControllerConfig config;
+    config.mode = mode;
+    config.use_planner = false;
+    SharedController controller;
+    controller.configure(config, grid);
+    const SensorLayout layout = pepper_sensor_layout();
+    const Pose2 robot{0.0, 0.0, 0.0};
+    std::mt19937 rng(5);
+    StepInput in;
+    StepOutput out;
+    for (int k = 0; k <= 10; ++k) {
+      const double t = 0.02 * k;
+      in.now = t;
+      in.map_T_base = stamped(t, robot);
+      in.base_velocity = stamped(t, Twist2{});
+      in.sensors.contacts = stamped(t, ContactSensors{});
+      for (int s = 0; s < 2; ++s) in.sensors.sonars[static_cast<std::size_t>(s)] = stamped(t, SonarReading{});
+      if (k == 0) test::fill_frame(in.sensors, layout, robot, test::Scene{}, t, &rng, 0.0);
+      (void)controller.step(in, out);
+    }
+    ASSERT_GT(out.clearance_m, 0.3);
+    ASSERT_LT(out.clearance_m, 0.6);
+    ComplianceParams params = config.planner.compliance;
+    if (mode == ControlMode::follow) params.midpoint_m = config.follower.compliance_midpoint_m;
+    EXPECT_NEAR(out.compliance, ComplianceLaw(params).value(out.clearance_m), 1e-12);
+    if (mode == ControlMode::follow) {
+      EXPECT_GT(out.compliance, 3.0 * ComplianceLaw(config.planner.compliance).value(out.clearance_m));
+    }
+  }
 }
 
 }  // namespace

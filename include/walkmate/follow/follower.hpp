@@ -37,6 +37,15 @@ struct FollowerConfig {
   /// radius at its predicted position, also where the lasers do not see it (m, s).
   double passer_by_radius_m = 0.25;
   double passer_by_coast_s = 1.5;
+  /// The controller's part too: in follow mode R_c(d) falls steepest at this distance (m)
+  /// instead of the planner's compliance midpoint M (the study's 1 m, for a person pushing the
+  /// robot toward an obstacle). With M = 1 m the base could not move toward anything within
+  /// about 0.6 m; beside clutter, with the person on its other side, it stood while the person
+  /// walked up to it. The follow law chooses a place 0.35 m clear of the map and the blend's
+  /// clearance rule still holds. Against 1 m, on seeds 11-40 (where 0.5, 0.6 and 0.7 were
+  /// compared): success 181 -> 195 of 210 runs, collision episodes 7 -> 2; on seeds 41-70, used
+  /// for no choice: 183 -> 184 of 210, collision episodes 9 -> 5, mean in band 0.916 -> 0.933.
+  double compliance_midpoint_m = 0.6;
 };
 
 /// Empty when valid; else the first message of the parts' checks.
