@@ -86,17 +86,17 @@ SuiteFigures run_suite(int seeds) {
 }
 
 // What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10,
-// which its defaults were tuned on): 93 % success, 1 collision episode, mean in band 0.92, min
-// distance 0.39 m; over 210 runs on seeds 11-40: 86 %, 7 collision episodes (6 in the Willow
-// Garage crowd), mean in band 0.92, min distance 0.27 m; these 21 runs: 19
-// successes, 0 collisions, mean in band 0.93, tracking error 0.07 m. Runs vary a little from
-// machine to machine because the planner's budget is wall-clock time. The misses are in the
+// which its defaults were tuned on): 91 % success, 2 collision episodes, mean in band 0.95, min
+// distance 0.50 m; over 210 runs on seeds 41-70, used for no choice: 88 %, 5 collision
+// episodes, mean in band 0.93, min distance 0.27 m; these 21 runs: 20 successes, 0
+// collisions, mean in band 0.96, tracking error 0.07 m. Runs vary a little from machine to
+// machine because the planner's budget is wall-clock time. The misses are in the
 // crowd scenes (a passer-by pressed against the base in Pepper's laser gaps, the person lost
 // next to somebody else) and at the end of the corner walk (a cluttered wall slows the base).
 TEST(FollowClosedLoop, SevenScenariosThreeSeedsEachRegressionFloor) {
   const SuiteFigures f = run_suite(3);
   EXPECT_GE(f.successes, 17) << "of 21";
-  EXPECT_LE(f.collisions, 3);  // willow touches a passer-by in 1 of 5 held-out runs
+  EXPECT_LE(f.collisions, 3);  // 5 in 210 held-out runs
   EXPECT_GE(f.mean_in_band, 0.88);
   EXPECT_GE(f.min_distance_m, 0.25);  // 0.27 m is the held-out minimum
   EXPECT_LE(f.wrong_person, 0.02) << "the robot must (almost) never follow somebody else";
