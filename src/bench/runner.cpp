@@ -80,8 +80,10 @@ ScenarioResult run_with(const Scenario& s, const sim::Simulation& simulation, co
 std::vector<ScenarioResult> run_file(const std::string& file, const RunOptions& options) {
   std::vector<ScenarioResult> rows;
   Scenario s;
+  std::unique_ptr<sim::Simulation> simulation;
   try {
     s = load_scenario(file);
+    simulation = std::make_unique<sim::Simulation>(s);
   } catch (const std::exception& e) {
     rows.push_back(error_row(file, e.what()));
     return rows;
@@ -92,13 +94,7 @@ std::vector<ScenarioResult> run_file(const std::string& file, const RunOptions& 
   const int seeds = std::max(1, options.seeds);
   for (int k = 0; k < seeds; ++k) {
     s.seed = first_seed + static_cast<std::uint64_t>(k);
-    std::unique_ptr<sim::Simulation> simulation;
-    try {
-      simulation = std::make_unique<sim::Simulation>(s);
-    } catch (const std::exception& e) {
-      rows.push_back(error_row(file, e.what()));
-      return rows;
-    }
+    simulation->reseed(s.seed);
     for (const std::string& c : controllers) {
       std::string picture, path;
       if (options.pictures && !options.out_dir.empty()) {

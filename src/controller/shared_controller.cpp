@@ -270,7 +270,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
 
   // 2. Clearance of the footprint against the prior map plus live returns.
   double d = 1e9;
-  Vec2 n_base, g_base;
+  Vec2 n_base;
   if (pose_ok) {
     m.clearance.update(in.now, map_T_base, in.sensors);
     // The planner plans on the prior map: what the lasers see beyond it goes along (decimated there).
@@ -282,12 +282,10 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     if (!c.beyond_range) {
       d = c.distance;
       n_base = rotate(c.direction, -map_T_base.yaw);
-      g_base = -n_base;  // moving away from the witness point increases d fastest
     }
   }
   if (pose_ok && m.config.mode == ControlMode::follow) {
     nearer_tracked_passer_by(m.follower, m.config.follower, in.now, map_T_base, d, n_base);
-    g_base = -n_base;
   }
   const double rc = m.law.value(d);
 
@@ -391,7 +389,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     bi.dt = m.safety.dt();
     bi.clearance_m = d;
     bi.obstacle_direction = n_base;
-    bi.clearance_gradient = g_base;
+    bi.clearance_gradient = -n_base;  // moving away from the witness point increases d fastest
     bi.speed_factor = speed_factor;
     BlendOutput bo;
     const Status bs = m.blender.blend(bi, bo);

@@ -83,6 +83,9 @@ class Simulation {
   RunLog run(Controller& controller) const;
 
   const Scenario& scenario() const noexcept { return scenario_; }
+  /// The seed of later runs. Every random draw derives from it in run() (construction draws
+  /// nothing), so one simulation runs a scenario over many seeds without reloading its files.
+  void reseed(std::uint64_t seed) noexcept { scenario_.seed = seed; }
   const SimConfig& config() const noexcept { return config_; }
   const World& world() const noexcept { return world_; }
   /// The map the robot is given (the building without the scenario's obstacles).
