@@ -163,6 +163,7 @@ Status Follower::step(double now, const Pose2& map_T_base, const SensorFrame& se
       const auto k = static_cast<std::size_t>(i);
       if (views[k].count > 0) used_stamp_[k] = sensors.lasers[k].stamp;
     }
+    tracker_.set_steady_track(target_.state() == TargetState::none ? 0 : target_.track_id());
     const Status t = tracker_.update(std::max(stamp, tracker_.last_time()), candidates_);
     if (!is_ok(t)) return t;
   }

@@ -32,6 +32,7 @@ constexpr double kForbidden = 1e9;
 
 std::string check(const PersonTrackerConfig& c) {
   if (!in(c.accel_std_mps2, 0.01, 20.0)) return bad("accel_std", c.accel_std_mps2, "must be in [0.01, 20] m/s^2");
+  if (!in(c.steady_accel_std_mps2, 0.01, 20.0)) return bad("steady_accel_std", c.steady_accel_std_mps2, "must be in [0.01, 20] m/s^2");
   if (!in(c.leg_pair_std_m, 0.005, 2.0)) return bad("leg_pair_std", c.leg_pair_std_m, "must be in [0.005, 2] m");
   if (!in(c.single_leg_std_m, 0.005, 2.0)) return bad("single_leg_std", c.single_leg_std_m, "must be in [0.005, 2] m");
   if (!in(c.blob_std_m, 0.005, 2.0)) return bad("blob_std", c.blob_std_m, "must be in [0.005, 2] m");
@@ -61,6 +62,7 @@ void PersonTracker::configure(const PersonTrackerConfig& config) {
   if (const std::string e = check(config); !e.empty()) throw InputError("<config>", "follow.tracker", "", e);
   config_ = config;
   count_ = 0;
+  steady_id_ = 0;
   last_time_ = -std::numeric_limits<double>::infinity();
   configured_ = true;
 }
@@ -95,7 +97,8 @@ void PersonTracker::predict(PersonTrack& t, double to) const noexcept {
   Mat4 F = Mat4::Identity();
   F(0, 2) = F(1, 3) = dt;
   // Discrete white-acceleration noise: q^2 [dt^4/4 I, dt^3/2 I; dt^3/2 I, dt^2 I].
-  const double q2 = config_.accel_std_mps2 * config_.accel_std_mps2;
+  const double q = t.id == steady_id_ ? config_.steady_accel_std_mps2 : config_.accel_std_mps2;
+  const double q2 = q * q;
   Mat4 Q = Mat4::Zero();
   Q(0, 0) = Q(1, 1) = q2 * dt * dt * dt * dt / 4.0;
   Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = q2 * dt * dt * dt / 2.0;

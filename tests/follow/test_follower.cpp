@@ -252,6 +252,8 @@ TEST(Follower, LooksBehindForAPersonStandingInTheBlindRearAndFollows) {
   EXPECT_EQ(loop.follower.target().state(), TargetState::tracking);
   EXPECT_LT(norm(loop.follower.target().estimate().position - person.at(14.0)), 0.25);
   EXPECT_GT(static_cast<double>(in_band) / walking, 0.9);
+  // The followed person's track is the tracker's steady one (PersonTrackerConfig).
+  EXPECT_EQ(loop.follower.tracker().steady_track(), loop.follower.target().track_id());
 }
 
 TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {

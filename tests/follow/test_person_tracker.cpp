@@ -115,6 +115,37 @@ TEST(PersonTracker, PeoplePassingAndCrossingKeepTheirIdentities) {
   EXPECT_EQ(switches, 0);
 }
 
+TEST(PersonTracker, TheSteadyTrackTurnsRoundMoreSlowly) {
+  // A person walking +x at 0.2 m/s for 3 s; then the measurements run back at 0.2 m/s, as when
+  // a passer-by coming the other way hides half of the followed person and the detections slide
+  // onto them. After 0.45 s of that, a track with the walking model has turned round; the one
+  // set_steady_track() names (the crutch user) still heads forward, so the next detections of
+  // the passer-by fall outside its gate sooner.
+  const auto velocity_after_reversal = [](bool steady) {
+    PersonTracker tr;
+    tr.configure(PersonTrackerConfig{});
+    PersonCandidate z;
+    z.kind = CandidateKind::blob;
+    const int id = tr.add_confirmed(0.0, z);
+    if (steady) tr.set_steady_track(id);
+    EXPECT_EQ(tr.steady_track(), steady ? id : 0);
+    for (int k = 1; k <= 20; ++k) {
+      z.position = {0.2 * 0.15 * k, 0.0};
+      EXPECT_TRUE(tr.update_track(id, 0.15 * k, z));
+    }
+    for (int k = 1; k <= 3; ++k) {
+      z.position = {0.6 - 0.2 * 0.15 * k, 0.0};
+      EXPECT_TRUE(tr.update_track(id, 3.0 + 0.15 * k, z));
+    }
+    return tr.find(id)->velocity.x;
+  };
+  EXPECT_LT(velocity_after_reversal(false), 0.0);
+  EXPECT_GT(velocity_after_reversal(true), 0.02);
+  PersonTrackerConfig bad;
+  bad.steady_accel_std_mps2 = 0.0;
+  EXPECT_NE(check(bad).find("follow.tracker.steady_accel_std"), std::string::npos);
+}
+
 TEST(PersonTracker, ExternalMeasurementsOnlyInsideTheGate) {
   PersonTracker tr;
   tr.configure(PersonTrackerConfig{});

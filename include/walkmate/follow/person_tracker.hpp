@@ -21,6 +21,13 @@ struct PersonTrackerConfig {
   /// White-acceleration noise of the constant-velocity model (m/s^2): how briskly people change
   /// pace or direction. 1.0 fits walking; the gate grows with it while a track coasts.
   double accel_std_mps2 = 1.0;
+  /// The same for the one track set_steady_track() names: the followed crutch user, who walks
+  /// slowly and changes pace gently. A lower value keeps that track's velocity when a passer-by
+  /// crossing between it and the robot hides half of it and pulls its measurements aside: with
+  /// 1.0 the track turned round with the passer-by and the robot followed a stranger. Over 210
+  /// follow runs (seeds 41-70): 188 -> 191 successes, closest approach to the person 0.27 ->
+  /// 0.52 m; 0.3 for every track instead made passers-by's tracks lag (6 hotel contacts in 30).
+  double steady_accel_std_mps2 = 0.5;
   /// Measurement noise per candidate kind (m, per axis). A single leg is the body's centre only
   /// to within a stride's half-width; a pair or a blob pins it better.
   double leg_pair_std_m = 0.08;
@@ -92,6 +99,9 @@ class PersonTracker {
   /// Starts a confirmed track at z (the therapist pointing at a person the lasers have not
   /// picked up yet). Returns its id, or 0 when the tracker is full or z is not finite.
   int add_confirmed(double stamp, const PersonCandidate& z) noexcept;
+  /// The track predicted with steady_accel_std_mps2 from now on (0: none).
+  void set_steady_track(int id) noexcept { steady_id_ = id; }
+  int steady_track() const noexcept { return steady_id_; }
 
   int count() const noexcept { return count_; }
   const PersonTrack& track(int i) const noexcept { return tracks_[static_cast<std::size_t>(i)]; }
@@ -114,6 +124,7 @@ class PersonTracker {
   std::array<PersonTrack, kMaxPersonTracks> tracks_{};
   int count_ = 0;
   int next_id_ = 1;
+  int steady_id_ = 0;
   double last_time_ = -1e300;
   bool configured_ = false;
   // Assignment workspace (Hungarian algorithm, 1-based as in its classic form).
