@@ -20,7 +20,8 @@ bool valid_input(const BlendInput& in) noexcept {
   return is_finite(in.intent) && is_finite(in.previous) && (!in.corridor_valid || is_finite(in.corridor)) &&
          std::isfinite(in.dt) && in.dt > 0.0 && in.dt <= 1.0 && !std::isnan(in.clearance_m) &&
          in.clearance_m > -std::numeric_limits<double>::infinity() && is_finite(in.obstacle_direction) && is_finite(in.clearance_gradient) &&
-         std::isfinite(in.speed_factor) && in.speed_factor >= 0.0 && in.speed_factor <= 1.0;
+         std::isfinite(in.speed_factor) && in.speed_factor >= 0.0 && in.speed_factor <= 1.0 &&
+         is_finite(in.keep_off_direction) && std::isfinite(in.keep_off_speed_mps);
 }
 
 void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool with_obstacle_rules,
@@ -80,9 +81,40 @@ void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool wi
     }
   }
 
+  if (with_obstacle_rules && norm(in.keep_off_direction) >= kMinDirection) {
+    // As the study's reduction above: reached as fast as the deceleration limit allows, so the
+    // problem stays feasible when the person walks up to the base.
+    const Vec2 k = normalized(in.keep_off_direction);
+    s.add_plane(k, std::max(in.keep_off_speed_mps, dot(k, vp) - dv), ActiveConstraint::proxemics);
+  }
+
   const double w0 = r * lim.max_omega * f, wp = r * in.previous.omega, dw = r * lim.max_alpha * dt;
   p.x2_lo = std::max(-w0, wp - dw);
   p.x2_hi = std::min(w0, wp + dw);
+}
+
+void yield_keep_off(PlanarSet& s, Vec2 target, double tol) noexcept {
+  int i = -1;
+  for (int k = 0; k < s.plane_count; ++k) {
+    if (s.planes[static_cast<std::size_t>(k)].kind == ActiveConstraint::proxemics) i = k;
+  }
+  Projection probe;
+  if (i < 0 || project(s, target, tol, probe)) return;
+  HalfPlane& h = s.planes[static_cast<std::size_t>(i)];
+  double lo = h.b;
+  h.b = std::numeric_limits<double>::max();
+  if (!project(s, target, tol, probe)) return;  // infeasible without it too: the blend stops
+  double hi = dot(h.a, probe.point);  // feasible: the best point without the plane
+  for (int k = 0; k < 8; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    h.b = mid;
+    if (project(s, target, tol, probe)) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  h.b = hi;
 }
 
 void blend_target(const BlendProblem& p, double x[3]) noexcept {

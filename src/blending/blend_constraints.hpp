@@ -12,10 +12,17 @@ namespace walkmate::blending {
 bool valid_input(const BlendInput& in) noexcept;
 
 /// Fills p from a valid input. R is the compliance R_c(d). When `with_obstacle_rules` is false
-/// the obstacle-direction and clearance constraints are left out (used to tell whether the
-/// obstacle rules alone made the problem infeasible).
+/// the obstacle-direction, clearance and proxemic constraints are left out (used to tell
+/// whether the obstacle rules alone made the problem infeasible).
 void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool with_obstacle_rules,
                    BlendProblem& p) noexcept;
+
+/// Follow mode's proxemic plane is a comfort rule and yields to the obstacle rules: where both
+/// cannot hold within the acceleration limits (an obstacle ahead, the person beside), its bound
+/// is raised to the least motion toward the person that the other constraints leave (found by
+/// bisection over exact projections, to 1/256 of the gap), instead of the whole blend falling
+/// back to a stop along the old direction. No-op without that plane or when the set is feasible.
+void yield_keep_off(PlanarSet& s, Vec2 target, double tol) noexcept;
 
 /// The unconstrained minimiser x* of the blend objective.
 void blend_target(const BlendProblem& p, double x[3]) noexcept;

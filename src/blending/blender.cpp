@@ -81,6 +81,7 @@ Status Blender::blend(const BlendInput& in, BlendOutput& out) noexcept {
   blending::build_problem(c, in, out.compliance, true, p);
   double target[3];
   blending::blend_target(p, target);
+  blending::yield_keep_off(p.planar, {target[0], target[1]}, tol);
   out.target = {target[0], target[1], target[2] / r};
 
   // The angular part is an interval (separable from the plane); empty when omega_prev is

@@ -1,5 +1,6 @@
 #include "walkmate/controller/shared_controller.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -391,6 +392,9 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     bi.obstacle_direction = n_base;
     bi.clearance_gradient = -n_base;  // moving away from the witness point increases d fastest
     bi.speed_factor = speed_factor;
+    if (m.config.mode == ControlMode::follow && pose_ok) {
+      m.follower.proxemic_limit(map_T_base, bi.keep_off_direction, bi.keep_off_speed_mps);
+    }
     BlendOutput bo;
     const Status bs = m.blender.blend(bi, bo);
     det.blend_status = bs;

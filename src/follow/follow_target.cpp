@@ -149,13 +149,28 @@ Status FollowTarget::compute(double now, const Pose2& map_T_base, const Followed
   return status;
 }
 
-Vec2 FollowTarget::keep_off(Vec2 v, Vec2 to_person, double d) const noexcept {
+double FollowTarget::allowed_toward(double d) const noexcept {
   // No component toward the person inside proxemic_min (d: footprint to their centre); a
-  // linearly shrinking one up to the band's inner edge.
+  // linearly shrinking one up to the band's inner edge. (Shrinking from band_min to zero 0.2 m
+  // further out kept the walks' ends in the band but squeezed the base into passers-by coming
+  // the other way: 15 willow contacts in 30 runs.)
+  const FollowConfig& c = config_;
+  return c.max_speed_mps * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
+}
+
+bool FollowTarget::proxemic_limit(const Pose2& map_T_base, const FollowedPerson& target, Vec2& toward_map, double& allowed) const noexcept {
+  if (target.state() == TargetState::none) return false;
+  const Vec2 to_person = target.estimate().position - map_T_base.position();
+  if (!(norm(to_person) > 1e-9)) return false;
+  toward_map = normalized(to_person);
+  allowed = allowed_toward(footprint_distance(map_T_base, target.estimate().position));
+  return true;
+}
+
+Vec2 FollowTarget::keep_off(Vec2 v, Vec2 to_person, double d) const noexcept {
   if (!(norm(to_person) > 1e-9)) return v;
   const Vec2 n = normalized(to_person);
-  const FollowConfig& c = config_;
-  const double allowed = c.max_speed_mps * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
+  const double allowed = allowed_toward(d);
   const double toward = dot(v, n);
   return toward > allowed ? v - n * (toward - allowed) : v;
 }

@@ -102,6 +102,54 @@ TEST_P(BlendCase, ObstacleDirectionLeavesOtherDirectionsFree) {
   EXPECT_EQ(out.active_constraint, ActiveConstraint::obstacle_direction);
 }
 
+TEST_P(BlendCase, ProxemicPlaneKeepsTheSlideAlongAnObstacleOffThePerson) {
+  // Follow mode at 0.2 m/s ahead: an obstacle ahead-left (n = (0.6, 0.8), d = 0.5 m), the
+  // followed person to the right (k = (0, -1)), who may not be approached at all here
+  // (keep_off_speed 0). Over two seconds of cycles, sliding along the obstacle alone carries the
+  // base toward the person at 0.09 m/s for good; with the plane that stops once the obstacle's
+  // deceleration (which leaves no freedom for the first 0.3 s) allows, and the base goes on
+  // slowly along the obstacle, away from it.
+  const auto toward_person = [&](bool plane) {
+    BlendConfig cfg;
+    cfg.solver = GetParam();
+    Blender b;
+    EXPECT_EQ(b.configure(cfg), "");
+    BlendInput in = free_input({0.2, 0.0, 0.0}, {0.2, 0.0, 0.0});
+    in.corridor = in.intent;  // the controller's u_c without a detour
+    in.corridor_valid = true;
+    in.clearance_m = 0.5;
+    in.obstacle_direction = {0.6, 0.8};
+    if (plane) in.keep_off_direction = {0.0, -1.0};
+    double moved = 0.0;
+    BlendOutput out;
+    for (int k = 0; k < 100; ++k) {
+      EXPECT_TRUE(is_ok(b.blend(in, out)));
+      moved += -out.command.vy * in.dt;
+      in.previous = out.command;
+    }
+    if (plane) {
+      EXPECT_GE(out.command.vy, -1e-7);
+      EXPECT_GT(out.command.vx, 0.005);  // still going, only not toward the person
+    }
+    return moved;
+  };
+  const double without = toward_person(false), with = toward_person(true);
+  EXPECT_GT(without, 0.1);
+  EXPECT_LT(with, 0.5 * without);
+}
+
+TEST_P(BlendCase, ProxemicPlaneDeceleratesWithinTheLimits) {
+  // Moving toward the person at 0.2 m/s when the plane closes (they walked up): the toward
+  // component falls by max_accel dt (0.006 m/s) per cycle, a feasible problem, not a stop.
+  BlendInput in = free_input({0.0, -0.2, 0.0}, {0.0, -0.2, 0.0});
+  in.keep_off_direction = {0.0, -1.0};
+  in.keep_off_speed_mps = 0.0;
+  const auto out = run({}, in);
+  EXPECT_NEAR(out.command.vy, -0.2 + 0.006, 1e-7);
+  EXPECT_EQ(out.active_constraint, ActiveConstraint::proxemics);
+  EXPECT_EQ(out.fallback, Fallback::none);
+}
+
 TEST_P(BlendCase, ClearanceHorizon) {
   // d_stop = 0.8 m, T = 1.2 s, d = 0.92 m: toward speed <= (0.92 - 0.8) / 1.2 = 0.1 m/s.
   // R(0.92) = 0.382 and 0.382 * 0.35 = 0.134 > 0.1, so the clearance rule binds.

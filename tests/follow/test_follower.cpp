@@ -302,6 +302,48 @@ TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {
   EXPECT_EQ(checked, 12 * 8 * 3);
 }
 
+TEST(FollowTarget, TheProxemicLimitIsTheRuleAsAHalfPlane) {
+  // The half-plane the blend holds (proxemic_limit): toward the person's estimate, at most 0
+  // inside proxemic_min, then linearly up to max speed at the band's inner edge.
+  PersonTracker tracker;
+  tracker.configure(PersonTrackerConfig{});
+  FollowedPerson target;
+  target.configure(FollowedPersonConfig{});
+  FollowTarget law;
+  law.configure(FollowConfig{});
+  law.set_geometry(Footprint{}, nullptr);
+  Vec2 toward;
+  double allowed = -1.0;
+  EXPECT_FALSE(law.proxemic_limit(Pose2{}, target, toward, allowed));  // nobody designated
+  PersonCandidate z;
+  z.kind = CandidateKind::leg_pair;
+  z.position = {0.0, 2.0};
+  ASSERT_TRUE(target.designate(tracker, tracker.add_confirmed(0.0, z), 0.0));
+  const FollowConfig& c = law.config();
+  int inside = 0, ramp = 0, beyond = 0;
+  for (double y = 0.5; y <= 2.0; y += 0.05) {
+    const Pose2 robot{0.0, 2.0 - y, 0.3};
+    ASSERT_TRUE(law.proxemic_limit(robot, target, toward, allowed));
+    EXPECT_NEAR(toward.x, 0.0, 1e-9);
+    EXPECT_NEAR(toward.y, 1.0, 1e-9);
+    const double d = law.footprint_distance(robot, z.position);
+    const double f = (d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m);
+    EXPECT_NEAR(allowed, c.max_speed_mps * std::clamp(f, 0.0, 1.0), 1e-6);
+    if (d <= c.proxemic_min_m) {
+      EXPECT_EQ(allowed, 0.0);
+      ++inside;
+    } else if (d >= c.band_min_m) {
+      EXPECT_NEAR(allowed, c.max_speed_mps, 1e-6);
+      ++beyond;
+    } else {
+      ++ramp;
+    }
+  }
+  EXPECT_GT(inside, 0);
+  EXPECT_GT(ramp, 0);
+  EXPECT_GT(beyond, 0);
+}
+
 TEST(FollowTarget, ConfigurationIsChecked) {
   EXPECT_EQ(check(FollowConfig{}), "");
   EXPECT_EQ(check(FollowerConfig{}), "");

@@ -49,6 +49,11 @@ struct BlendInput {
   Vec2 clearance_gradient;    ///< g: d(d)/d(position), base frame (away from the obstacle);
                               ///< (0,0) means "use -n"
   double speed_factor = 1.0;  ///< guard factor in [0, 1] (thermal guard), scales the speed limits
+  /// Follow mode's proxemic rule as a hard constraint: the command's component along this unit
+  /// vector (base frame, toward the followed person) is at most keep_off_speed_mps. (0,0): none.
+  /// Without it the blend's slide along an obstacle could carry the base toward the person.
+  Vec2 keep_off_direction;
+  double keep_off_speed_mps = 0.0;
 };
 
 struct BlendOutput {

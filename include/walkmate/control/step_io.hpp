@@ -30,6 +30,7 @@ enum class ActiveConstraint : std::uint8_t {
   lateral,            ///< lateral motion is replaced by turning
   stop,               ///< the command is a (decelerating) stop
   stop_zone,          ///< an unmapped obstacle in the lane ahead: a (decelerating) stop
+  proxemics,          ///< follow mode: motion toward the followed person (FollowConfig)
 };
 const char* to_string(ActiveConstraint c) noexcept;
 

@@ -54,7 +54,9 @@ struct FollowConfig {
   double band_min_m = 0.7;
   double band_max_m = 1.5;
   /// Never closer: inside this distance the command has no component toward the person (m).
-  /// Between it and band_min_m the approach speed is scaled down linearly.
+  /// Between it and band_min_m the approach speed is scaled down linearly. The blend holds the
+  /// rule as a hard constraint too, so that its slide along an obstacle cannot carry the base
+  /// toward the person either.
   double proxemic_min_m = 0.5;
   /// Proportional gain of the pull toward the place (1/s).
   double position_gain = 0.8;
@@ -128,13 +130,19 @@ class FollowTarget {
   const FollowDiagnostics& diagnostics() const noexcept { return diag_; }
   /// The proxemic rule compute() applies, for any planar velocity (map frame): no component
   /// toward the followed person inside proxemic_min_m, a linearly shrinking one up to
-  /// band_min_m. The controller applies it to a corridor's detour too. Passers-by are the
-  /// corridor's and the blend's (live obstacles), as in the pushed mode.
+  /// band_min_m. The controller applies it to a corridor's detour too, and the blend holds it as
+  /// a half-plane (proxemic_limit()). Passers-by are the corridor's and the blend's (live
+  /// obstacles), as in the pushed mode.
   Vec2 proxemics(const Pose2& map_T_base, Vec2 v_map, const FollowedPerson& target) const noexcept;
+  /// The same rule as a half-plane (for the blend): the component of any command along
+  /// toward_map (unit, map frame, toward the followed person's estimate) is at most allowed
+  /// (m/s). False when nobody is designated.
+  bool proxemic_limit(const Pose2& map_T_base, const FollowedPerson& target, Vec2& toward_map, double& allowed) const noexcept;
 
  private:
   Twist2 follow(const Pose2& map_T_base, const TargetEstimate& person, Status& status) noexcept;
   Vec2 keep_off(Vec2 v, Vec2 to_person, double d) const noexcept;
+  double allowed_toward(double d) const noexcept;
   Twist2 search(double dt, const Pose2& map_T_base, Vec2 last_seen, bool turn) noexcept;
   double yaw_rate_toward(double yaw_error) const noexcept;
   Vec2 choose_place(Vec2 person, double side) noexcept;

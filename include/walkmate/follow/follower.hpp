@@ -87,6 +87,14 @@ class Follower {
     return Twist2{vb.x, vb.y, u.omega};
   }
 
+  /// The proxemic rule as a half-plane in the base frame (FollowTarget::proxemic_limit).
+  bool proxemic_limit(const Pose2& map_T_base, Vec2& toward_base, double& allowed) const noexcept {
+    Vec2 toward_map;
+    if (!law_.proxemic_limit(map_T_base, target_, toward_map, allowed)) return false;
+    toward_base = rotate(toward_map, -map_T_base.yaw);
+    return true;
+  }
+
   const LegDetector& detector() const noexcept { return detector_; }
   const PersonTracker& tracker() const noexcept { return tracker_; }
   const FollowedPerson& target() const noexcept { return target_; }
