@@ -9,6 +9,7 @@ const char* to_string(ActiveConstraint c) noexcept {
     case ActiveConstraint::acceleration: return "acceleration";
     case ActiveConstraint::obstacle_direction: return "obstacle_direction";
     case ActiveConstraint::proxemics: return "proxemics";
+    case ActiveConstraint::approach: return "approach";
     case ActiveConstraint::clearance: return "clearance";
     case ActiveConstraint::backward: return "backward";
     case ActiveConstraint::lateral: return "lateral";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controller/approach_limit.hpp"
 #include "walkmate/blending/blender.hpp"
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/core/compliance.hpp"
@@ -400,6 +401,11 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     det.blend_status = bs;
     proposed = bo.command;
     out.active_constraint = bo.active_constraint;
+    if (m.config.mode == ControlMode::follow && pose_ok &&
+        approach_limited(proposed, m.config.follower.approach_time_s, m.clearance, m.config.planner.control.stop_distance_m,
+                         m.config.planner.limits.max_accel, map_T_base)) {
+      out.active_constraint = ActiveConstraint::approach;
+    }
     out.fallback = bo.fallback;
     out.solver_evaluations = bo.evaluations;
     if (!is_ok(bs) || bs == Status::limited) status = bs;

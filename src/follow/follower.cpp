@@ -36,6 +36,9 @@ std::string check(const FollowerConfig& c) {
   if (!(std::isfinite(c.compliance_midpoint_m) && c.compliance_midpoint_m > 0.0 && c.compliance_midpoint_m <= 3.0)) {
     return bad("compliance_midpoint", c.compliance_midpoint_m, "must be in (0, 3] m");
   }
+  if (!(std::isfinite(c.approach_time_s) && c.approach_time_s >= 0.0 && c.approach_time_s <= 5.0)) {
+    return bad("approach_time", c.approach_time_s, "must be in [0, 5] s");
+  }
   if (!(std::isfinite(c.look_behind_turn_rad) && c.look_behind_turn_rad >= 0.0 && c.look_behind_turn_rad <= kPi)) {
     return bad("look_behind_turn", c.look_behind_turn_rad, "must be in [0, pi] rad");
   }

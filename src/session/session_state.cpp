@@ -78,7 +78,7 @@ namespace {
 // the robot taking over: only obstacle-driven shaping (or none: the blend's own choice) is.
 bool obstacle_shaped(ActiveConstraint c) noexcept {
   return c == ActiveConstraint::none || c == ActiveConstraint::obstacle_direction || c == ActiveConstraint::clearance ||
-         c == ActiveConstraint::stop;
+         c == ActiveConstraint::stop || c == ActiveConstraint::approach;
 }
 
 double speed_of(const StepInput& in, Vec2 pose, Vec2 prev_pose, bool have_prev, double dt) noexcept {

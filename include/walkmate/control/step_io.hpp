@@ -31,6 +31,7 @@ enum class ActiveConstraint : std::uint8_t {
   stop,               ///< the command is a (decelerating) stop
   stop_zone,          ///< an unmapped obstacle in the lane ahead: a (decelerating) stop
   proxemics,          ///< follow mode: motion toward the followed person (FollowConfig)
+  approach,           ///< follow mode: the lane along the command is shorter than its stopping zone
 };
 const char* to_string(ActiveConstraint c) noexcept;
 
