@@ -85,25 +85,26 @@ SuiteFigures run_suite(int seeds) {
   return f;
 }
 
-// What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10,
-// which its defaults were tuned on): 91 % success, 2 collision episodes, mean in band 0.95, min
-// distance 0.50 m; over 210 runs on seeds 41-70, used for no choice: 88 %, 5 collision
-// episodes, mean in band 0.93, min distance 0.27 m; these 21 runs: 20 successes, 0
-// collisions, mean in band 0.96, tracking error 0.07 m. Runs vary a little from machine to
-// machine because the planner's budget is wall-clock time. The misses are in the
-// crowd scenes (a passer-by pressed against the base in Pepper's laser gaps, the person lost
-// next to somebody else) and at the end of the corner walk (a cluttered wall slows the base).
+// What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10):
+// 96 % success, 1 collision episode, mean in band 0.95, min distance 0.54 m; over 210 runs on
+// seeds 71-100, used for no choice: 94 %, 2 collision episodes, mean in band 0.95, min distance
+// 0.53 m; these 21 runs: 20 successes, 0 collisions, mean in band 0.95, tracking error 0.06 m.
+// Runs vary a little from machine to machine because the planner's budget is wall-clock time.
+// The misses are in the crowd scenes (a passer-by coming through Pepper's laser gaps, the
+// person's track swapped with a passer-by's that crossed it) and at the end of the corner walk
+// (a cluttered wall slows the base while the person walks past it).
 TEST(FollowClosedLoop, SevenScenariosThreeSeedsEachRegressionFloor) {
   const SuiteFigures f = run_suite(3);
-  EXPECT_GE(f.successes, 17) << "of 21";
-  EXPECT_LE(f.collisions, 3);  // 5 in 210 held-out runs
-  EXPECT_GE(f.mean_in_band, 0.88);
-  EXPECT_GE(f.min_distance_m, 0.25);  // 0.27 m is the held-out minimum
+  EXPECT_GE(f.successes, 18) << "of 21";
+  EXPECT_LE(f.collisions, 2);  // 2 in 210 held-out runs
+  EXPECT_GE(f.mean_in_band, 0.9);
+  EXPECT_GE(f.min_distance_m, 0.3);  // issue 9's gate; 0.53 m is the held-out minimum
   EXPECT_LE(f.wrong_person, 0.02) << "the robot must (almost) never follow somebody else";
 }
 
-// Issue 9's acceptance gates. Not met yet (see the regression floor above): disabled, not
-// deleted, so that `--gtest_also_run_disabled_tests` measures progress.
+// Issue 9's acceptance gates. Not met yet (see the regression floor above: the collisions and
+// every run in the band 85 % of the time are not): disabled, not deleted, so that
+// `--gtest_also_run_disabled_tests` measures progress.
 TEST(FollowClosedLoop, DISABLED_IssueGatesOverTenSeeds) {
   const SuiteFigures f = run_suite(10);
   EXPECT_EQ(f.collisions, 0);
