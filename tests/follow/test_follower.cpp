@@ -256,13 +256,23 @@ TEST(Follower, LooksBehindForAPersonStandingInTheBlindRearAndFollows) {
   EXPECT_EQ(loop.follower.tracker().steady_track(), loop.follower.target().track_id());
 }
 
-TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {
+// A tracker, a followed person and the follow law, with the defaults.
+struct LawAndTarget {
   PersonTracker tracker;
-  tracker.configure(PersonTrackerConfig{});
   FollowedPerson target;
-  target.configure(FollowedPersonConfig{});
   FollowTarget law;
-  law.configure(FollowConfig{});
+  LawAndTarget() {
+    tracker.configure(PersonTrackerConfig{});
+    target.configure(FollowedPersonConfig{});
+    law.configure(FollowConfig{});
+  }
+};
+
+TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {
+  LawAndTarget s;
+  PersonTracker& tracker = s.tracker;
+  FollowedPerson& target = s.target;
+  FollowTarget& law = s.law;
   // The person at many places within 0.5 m, walking in many directions, some of them straight
   // at the robot: the command never has a component toward them.
   int checked = 0;
@@ -305,12 +315,10 @@ TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {
 TEST(FollowTarget, TheProxemicLimitIsTheRuleAsAHalfPlane) {
   // The half-plane the blend holds (proxemic_limit): toward the person's estimate, at most 0
   // inside proxemic_min, then linearly up to max speed at the band's inner edge.
-  PersonTracker tracker;
-  tracker.configure(PersonTrackerConfig{});
-  FollowedPerson target;
-  target.configure(FollowedPersonConfig{});
-  FollowTarget law;
-  law.configure(FollowConfig{});
+  LawAndTarget s;
+  PersonTracker& tracker = s.tracker;
+  FollowedPerson& target = s.target;
+  FollowTarget& law = s.law;
   law.set_geometry(Footprint{}, nullptr);
   Vec2 toward;
   double allowed = -1.0;
