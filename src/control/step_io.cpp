@@ -8,13 +8,13 @@ const char* to_string(ActiveConstraint c) noexcept {
     case ActiveConstraint::speed: return "speed";
     case ActiveConstraint::acceleration: return "acceleration";
     case ActiveConstraint::obstacle_direction: return "obstacle_direction";
-    case ActiveConstraint::proxemics: return "proxemics";
-    case ActiveConstraint::approach: return "approach";
     case ActiveConstraint::clearance: return "clearance";
     case ActiveConstraint::backward: return "backward";
     case ActiveConstraint::lateral: return "lateral";
     case ActiveConstraint::stop: return "stop";
     case ActiveConstraint::stop_zone: return "stop_zone";
+    case ActiveConstraint::proxemics: return "proxemics";
+    case ActiveConstraint::approach: return "approach";
   }
   return "?";
 }

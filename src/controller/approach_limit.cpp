@@ -10,7 +10,7 @@ bool approach_limited(Twist2& proposed, double T, const LocalClearanceMap& clear
   const double v = norm(proposed.linear());
   if (!(T > 0.0) || !(v > 1e-3) || !(max_accel_mps2 > 0.0)) return false;
   const double a = max_accel_mps2, d0 = stop_distance_m;
-  const double zone = d0 + v * T + v * v / (2.0 * a);
+  const double zone = stopping_zone_m(v, T, d0, a);
   const SweepResult lane = clearance.sweep(map_T_base, proposed.linear(), DirectionFrame::base, zone);
   if (!lane.hit || lane.distance >= zone) return false;
   // The speed whose zone is the lane: v^2 / (2 a) + v T = lane - d0.

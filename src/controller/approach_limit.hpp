@@ -12,6 +12,12 @@
 
 namespace walkmate {
 
+/// The lane (m) a base at speed v needs to react for T and then brake at a, plus the stop
+/// distance: stop_distance + v T + v^2 / (2 a). The stop zone and the approach limit share it.
+inline double stopping_zone_m(double v, double T, double stop_distance_m, double max_accel_mps2) noexcept {
+  return stop_distance_m + v * T + v * v / (2.0 * max_accel_mps2);
+}
+
 /// Scales `proposed` (base frame) in place; true when it did. T <= 0 switches it off.
 /// noexcept and allocation-free (one footprint sweep).
 bool approach_limited(Twist2& proposed, double T, const LocalClearanceMap& clearance, double stop_distance_m,

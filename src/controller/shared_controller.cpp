@@ -54,7 +54,7 @@ bool stop_zone_holds(bool holding, const LocalClearanceMap& clearance, const Pla
   constexpr double kAppearedS = 1.0;
   if (pc.control.stop_zone_time_s <= 0.0) return false;
   const double v = std::min(pc.limits.max_speed, std::max(norm(proposed.linear()), norm(u_h.linear())));
-  const double zone = pc.control.stop_distance_m + v * pc.control.stop_zone_time_s + v * v / (2.0 * pc.limits.max_accel);
+  const double zone = stopping_zone_m(v, pc.control.stop_zone_time_s, pc.control.stop_distance_m, pc.limits.max_accel);
   if (holding) {
     const Vec2 along = norm(u_h.linear()) > 1e-3 ? u_h.linear() : proposed.linear();
     return norm(along) > 1e-3 && clearance.sweep_unmapped(map_T_base, along, DirectionFrame::base, zone).hit;
@@ -393,15 +393,13 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     bi.obstacle_direction = n_base;
     bi.clearance_gradient = -n_base;  // moving away from the witness point increases d fastest
     bi.speed_factor = speed_factor;
-    if (m.config.mode == ControlMode::follow && pose_ok) {
-      m.follower.proxemic_limit(map_T_base, bi.keep_off_direction, bi.keep_off_speed_mps);
-    }
+    if (follow && pose_ok) m.follower.proxemic_limit(map_T_base, bi.keep_off_direction, bi.keep_off_speed_mps);
     BlendOutput bo;
     const Status bs = m.blender.blend(bi, bo);
     det.blend_status = bs;
     proposed = bo.command;
     out.active_constraint = bo.active_constraint;
-    if (m.config.mode == ControlMode::follow && pose_ok &&
+    if (follow && pose_ok &&
         approach_limited(proposed, m.config.follower.approach_time_s, m.clearance, m.config.planner.control.stop_distance_m,
                          m.config.planner.limits.max_accel, map_T_base)) {
       out.active_constraint = ActiveConstraint::approach;
