@@ -305,6 +305,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
       // wedge (131-229 deg). Turn so that a side laser sees behind, then take the person there.
       if (m.follower.designate_observed(in.person) == 0) m.follower.look_behind(map_T_base);
     }
+    if (pose_ok) m.follower.set_travel(map_T_base.rotate_vector(m.safety.last_command().linear()));
     mode_status = m.follower.step(in.now, map_T_base, in.sensors, in.person, u_h);
     pace = u_h.speed();
     // Waiting and searching are normal follow states with their own motion (slowing down,

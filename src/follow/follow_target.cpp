@@ -37,6 +37,10 @@ std::string check(const FollowConfig& c) {
   if (!in(c.position_gain, 0.01, 10.0)) return bad("position_gain", c.position_gain, "must be in [0.01, 10] 1/s");
   if (!in(c.yaw_gain, 0.01, 10.0)) return bad("yaw_gain", c.yaw_gain, "must be in [0.01, 10] 1/s");
   if (!in(c.person_bearing_rad, 0.0, kPi)) return bad("person_bearing", c.person_bearing_rad, "must be in [0, pi] rad");
+  if (!in(c.person_bearing_slack_rad, 0.0, 0.5 * kPi)) return bad("person_bearing_slack", c.person_bearing_slack_rad, "must be in [0, pi/2] rad");
+  if (!in(c.travel_view_rad, 0.0, kPi)) return bad("travel_view", c.travel_view_rad, "must be in [0, pi] rad");
+  if (!in(c.travel_view_min_speed_mps, 0.0, 1.0)) return bad("travel_view_min_speed", c.travel_view_min_speed_mps, "must be in [0, 1] m/s");
+  if (!in(c.travel_view_full_speed_mps, c.travel_view_min_speed_mps + 0.01, 2.0)) return bad("travel_view_full_speed", c.travel_view_full_speed_mps, "must be in [travel_view_min_speed + 0.01, 2] m/s");
   if (!in(c.stop_speed_mps, 0.0, 1.0)) return bad("stop_speed", c.stop_speed_mps, "must be in [0, 1] m/s");
   if (!in(c.walk_speed_mps, c.stop_speed_mps, 2.0)) return bad("walk_speed", c.walk_speed_mps, "must be in [stop_speed, 2] m/s");
   if (!in(c.max_speed_mps, 0.01, 0.83)) return bad("max_speed", c.max_speed_mps, "must be in [0.01, 0.83] m/s");
@@ -115,6 +119,7 @@ void FollowTarget::reset(const Pose2& map_T_base) noexcept {
   last_ = Twist2{};
   have_time_ = false;
   have_place_ = false;
+  have_travel_ = false;
   diag_ = FollowDiagnostics{};
 }
 
@@ -217,11 +222,23 @@ Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& perso
   v = clamp_norm(v, c.max_speed_mps);
   diag_.pace_mps = norm(v);
   v = keep_off(v, to_person, d);  // proxemics()
-  // Keep the person at the side laser's bearing (on the person's side of the robot).
+  // Keep the person at the side laser's bearing (on the person's side of the robot) and, while
+  // moving, the direction of travel in the front view: the yaw nearest the person's bearing
+  // that puts the travel within travel_view of the nose, or as near it as the slack allows.
   double omega = 0.0;
   if (norm(to_person) > 1e-6) {
     const double bearing = std::atan2(to_person.y, to_person.x);
-    omega = yaw_rate_toward(bearing + side * c.person_bearing_rad - map_T_base.yaw);
+    const double yaw_person = bearing + side * c.person_bearing_rad;
+    double turn = 0.0;  // off yaw_person
+    const Vec2 moving = have_travel_ ? travel_ : v;
+    const double speed_now = norm(moving);
+    if (speed_now > 1e-6) {
+      const double travel = wrap_angle(std::atan2(moving.y, moving.x) - yaw_person);
+      turn = std::clamp(std::clamp(0.0, travel - c.travel_view_rad, travel + c.travel_view_rad),
+                        -c.person_bearing_slack_rad, c.person_bearing_slack_rad);
+      turn *= std::clamp((speed_now - c.travel_view_min_speed_mps) / (c.travel_view_full_speed_mps - c.travel_view_min_speed_mps), 0.0, 1.0);
+    }
+    omega = yaw_rate_toward(yaw_person + turn - map_T_base.yaw);
   }
   diag_.place = place;
   diag_.distance_m = d;

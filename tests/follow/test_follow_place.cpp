@@ -1,9 +1,11 @@
 // The follow law's geometry: distances measured from the footprint, the place checked in the
 // prior map (beside the person, narrowed by a wall, leading where there is no room beside them),
+// the heading that keeps the person in a side laser and the direction of travel in the front one,
 // and leg candidates on mapped obstacles dropped before tracking.
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "follow/scan_sim.hpp"
@@ -140,6 +142,79 @@ TEST(FollowPlace, FootprintDistanceMatchesTheShell) {
       EXPECT_NEAR(d, brute, 1e-3);
     }
   }
+}
+
+// The yaw rate the law asks for with the robot at robot (no map), for a person at the origin
+// walking at v (crutch in the right hand: the person is kept to the robot's right).
+// travel: the base's motion (map frame), if given; else the law's own velocity stands for it.
+double omega_at(const Pose2& robot, Vec2 v, const FollowConfig& config = FollowConfig{},
+                std::optional<Vec2> travel = std::nullopt) {
+  Walker w({0.0, 0.0}, v);
+  FollowTarget law;
+  law.configure(config);
+  law.set_geometry(Footprint{}, nullptr);
+  law.reset(robot);
+  if (travel) law.set_travel(*travel);
+  Twist2 u;
+  law.compute(0.6, robot, w.target, u);
+  return u.omega;
+}
+
+TEST(FollowHeading, TurnsSoTheDirectionOfTravelStaysInTheFrontView) {
+  // The robot 1.55 m behind its place: it drives along +x at full pace. With the person at the
+  // side laser's centre (-100.7 deg) its nose points 41.6 deg left of the travel, in the blind gap
+  // between the front and right lasers; the law turns right until the slack (20 deg) is used.
+  const FollowConfig c;
+  const Vec2 robot{-0.6, 1.0};
+  const double bearing = std::atan2(-robot.y, -robot.x);
+  const double yaw_person = bearing + c.person_bearing_rad;
+  const double yaw_turned = yaw_person - c.person_bearing_slack_rad;
+  ASSERT_GT(yaw_person, c.travel_view_rad + c.person_bearing_slack_rad);  // the slack is the limit
+  const double w = omega_at({robot.x, robot.y, yaw_person}, {0.3, 0.0});
+  EXPECT_NEAR(w, -c.yaw_gain * c.person_bearing_slack_rad, 0.05);
+  EXPECT_NEAR(omega_at({robot.x, robot.y, yaw_turned}, {0.3, 0.0}), 0.0, 0.05);  // it settles there
+  // There the person is still 10 deg inside the right laser's wedge (70.7-130.7 deg), and the
+  // travel within the front laser's 30 deg.
+  EXPECT_NEAR(wrap_angle(bearing - yaw_turned), -(c.person_bearing_rad - c.person_bearing_slack_rad), 1e-9);
+  EXPECT_LT(std::fabs(wrap_angle(0.0 - yaw_turned)), 0.5236);
+  // With no slack the law keeps the person centred instead.
+  FollowConfig centred;
+  centred.person_bearing_slack_rad = 0.0;
+  EXPECT_NEAR(omega_at({robot.x, robot.y, yaw_person}, {0.3, 0.0}, centred), 0.0, 0.05);
+}
+
+TEST(FollowHeading, ItIsTheBasesMotionThatIsKeptInView) {
+  // The same place, but the base is sliding along +y (the blend's detour round an obstacle):
+  // 48 deg left of the nose at the person-centred yaw, so the law turns left, the other way from
+  // the one its own velocity (+x) asks for.
+  const FollowConfig c;
+  const Vec2 robot{-0.6, 1.0};
+  const double yaw_person = std::atan2(-robot.y, -robot.x) + c.person_bearing_rad;
+  const Pose2 pose{robot.x, robot.y, yaw_person};
+  EXPECT_NEAR(omega_at(pose, {0.3, 0.0}, c, Vec2{0.0, 0.3}), c.yaw_gain * c.person_bearing_slack_rad, 0.05);
+  // Creeping (below travel_view_min_speed) it does not turn for it; halfway up the ramp, half.
+  EXPECT_NEAR(omega_at(pose, {0.3, 0.0}, c, Vec2{0.0, 0.1}), 0.0, 0.05);
+  const double mid = 0.5 * (c.travel_view_min_speed_mps + c.travel_view_full_speed_mps);
+  EXPECT_NEAR(omega_at(pose, {0.3, 0.0}, c, Vec2{0.0, mid}), 0.5 * c.yaw_gain * c.person_bearing_slack_rad, 0.05);
+}
+
+TEST(FollowHeading, AStandingRobotKeepsThePersonAtTheSideLasersCentre) {
+  // A person standing within the band: the robot holds still and turns no further than to
+  // bring them to the centre of its side laser.
+  const FollowConfig c;
+  const Vec2 robot{0.3, 1.0};
+  const double yaw_person = std::atan2(-robot.y, -robot.x) + c.person_bearing_rad;
+  EXPECT_NEAR(omega_at({robot.x, robot.y, yaw_person}, {0.0, 0.0}), 0.0, 1e-6);
+  EXPECT_NEAR(omega_at({robot.x, robot.y, yaw_person - 0.2}, {0.0, 0.0}), c.yaw_gain * 0.2, 0.02);
+}
+
+TEST(FollowHeading, TheConfigCheckNamesTheBadField) {
+  FollowConfig c;
+  c.person_bearing_slack_rad = 2.0;
+  EXPECT_NE(check(c).find("person_bearing_slack"), std::string::npos);
+  c = FollowConfig{};
+  c.travel_view_full_speed_mps = c.travel_view_min_speed_mps;
+  EXPECT_NE(check(c).find("travel_view_full_speed"), std::string::npos);
 }
 
 TEST(FollowerMapScreen, LegCandidatesOnMappedObstaclesAreNotPeople) {

@@ -10,7 +10,8 @@
 // person's line; a place must be free in the prior map and in sight of the person. It goes at
 // the person's pace (the person's velocity as feed-forward plus a proportional pull to the
 // place), waits when the person stops, never moves toward the person inside the proxemic
-// minimum, and turns so the person stays in one of the side lasers.
+// minimum, and turns so the person stays in one of the side lasers and, while it moves, its
+// direction of travel in the front one (Pepper's lasers leave a blind gap between them).
 //
 // Distances to the person are measured from the base footprint to the person's estimated
 // centre, as the benchmark's follow metrics measure them (spec/scenarios.md, "follow"); the
@@ -65,6 +66,22 @@ struct FollowConfig {
   /// The bearing (base frame) at which the robot keeps the person, mirrored to the person's
   /// side: 100.7 deg is the centre of Pepper's side lasers.
   double person_bearing_rad = 1.75728;
+  /// While the robot moves, it turns up to this far off person_bearing (rad) to keep its
+  /// direction of travel (set_travel()) within travel_view_rad of its nose: Pepper's lasers
+  /// leave 30-70.7 deg blind on each side of the front one, and a robot sliding diagonally at
+  /// walking pace into that gap met passers-by it could not see (every Willow crowd contact).
+  /// 20 deg keeps the person 10 deg inside the side laser's 60 deg wedge; 0 always turns the
+  /// person to the centre.
+  double person_bearing_slack_rad = 0.349066;
+  /// Half the front view the travel direction is kept in (rad): the front laser's 30 deg less a
+  /// margin of 10 deg.
+  double travel_view_rad = 0.349066;
+  /// The turn toward the travel direction starts at travel_view_min_speed and is whole from
+  /// travel_view_full_speed up (m/s), in proportion between: the blind gaps matter at walking
+  /// pace (every Willow contact came at 0.3-0.35 m/s), and turning at creeping speeds beside
+  /// walls made the corner walk end out of the band more often (22 of 30 successes against 28).
+  double travel_view_min_speed_mps = 0.15;
+  double travel_view_full_speed_mps = 0.3;
   /// The person counts as stopped below stop_speed and as walking again above walk_speed (m/s;
   /// hysteresis against a tracker's jitter). walk_speed is below a slow crutch walker's pace
   /// (0.19-0.25 m/s): at 0.25 a person setting off after a rest was taken as still standing,
@@ -127,6 +144,14 @@ class FollowTarget {
   /// input_invalid_time for a non-finite or backward now, input_invalid_odometry for a
   /// non-finite pose (both with a zero twist).
   Status compute(double now, const Pose2& map_T_base, const FollowedPerson& target, Twist2& u_h) noexcept;
+  /// The base's planar motion now (map frame, m/s): the last command sent. The heading keeps
+  /// this direction of travel in the front view (person_bearing_slack_rad); until it is given,
+  /// the law's own velocity stands for it. The blend's detours round obstacles make the two
+  /// differ by up to 90 deg, and it is the base's motion that runs into what it cannot see.
+  void set_travel(Vec2 v_map) noexcept {
+    travel_ = v_map;
+    have_travel_ = true;
+  }
   const FollowDiagnostics& diagnostics() const noexcept { return diag_; }
   /// The proxemic rule compute() applies, for any planar velocity (map frame): no component
   /// toward the followed person inside proxemic_min_m, a linearly shrinking one up to
@@ -153,6 +178,8 @@ class FollowTarget {
   std::shared_ptr<const DistanceField> prior_;
   Vec2 held_place_;
   bool have_place_ = false;
+  Vec2 travel_;  // see set_travel()
+  bool have_travel_ = false;
   FollowDiagnostics diag_;
   double heading_ = 0.0;       // the person's last walking direction (map frame)
   bool heading_known_ = false;

@@ -109,6 +109,8 @@ class Follower {
   const PersonTracker& tracker() const noexcept { return tracker_; }
   const FollowedPerson& target() const noexcept { return target_; }
   const FollowTarget& law() const noexcept { return law_; }
+  /// The base's planar motion now (map frame): see FollowTarget::set_travel().
+  void set_travel(Vec2 v_map) noexcept { law_.set_travel(v_map); }
   /// The last frame's candidates, after the map screening.
   const PersonCandidates& candidates() const noexcept { return candidates_; }
   /// Candidates dropped because they lay on a mapped obstacle, since configure().
