@@ -66,6 +66,16 @@ void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool wi
       if (has_g) s.add_plane(-g, (d - c.stop_distance_m) / c.horizon_s, ActiveConstraint::clearance);
     } else if (has_n) {
       s.add_plane(n, 0.0, ActiveConstraint::clearance);
+      if (c.stop_leave_angle_rad > 0.0) {
+        // Away from the obstacle within 90 deg - angle of its normal: two half-planes through
+        // the origin (n turned both ways by the angle). As the directional rule below, reached
+        // as fast as the deceleration limit allows, so a base sliding along it slows instead
+        // of making the problem infeasible.
+        for (const double a : {c.stop_leave_angle_rad, -c.stop_leave_angle_rad}) {
+          const Vec2 m = rotate(n, a);
+          s.add_plane(m, std::max(0.0, dot(m, vp) - dv), ActiveConstraint::clearance);
+        }
+      }
     } else if (has_g) {
       s.add_plane(-g, 0.0, ActiveConstraint::clearance);
     } else {

@@ -21,9 +21,9 @@ struct Disc {
   ActiveConstraint kind = ActiveConstraint::none;
 };
 
-// obstacle, clearance, backward, lateral (two opposite half-planes), acceleration box (four),
-// follow mode's proxemic plane.
-inline constexpr int kMaxPlanes = 10;
+// obstacle, clearance (with the leave cone inside the stop distance: three), backward, lateral
+// (two opposite half-planes), acceleration box (four), follow mode's proxemic plane.
+inline constexpr int kMaxPlanes = 12;
 // speed, acceleration (norm mode), "no linear motion" (inside the stop distance, direction
 // unknown). build_problem() never adds more than these; an add beyond capacity is refused and
 // makes the set report itself invalid (overflowed()), which the blender treats as a failure.

@@ -124,6 +124,7 @@ BlendConfig effective_blend(const SharedControllerConfig& c) {
     b.allow_backward = true;
     b.reversed = false;
     b.allow_lateral = true;
+    b.stop_leave_angle_rad = c.follower.stop_leave_angle_rad;
     return b;
   }
   b.allow_backward = c.patient.backward;

@@ -39,6 +39,9 @@ std::string check(const FollowerConfig& c) {
   if (!(std::isfinite(c.approach_time_s) && c.approach_time_s >= 0.0 && c.approach_time_s <= 5.0)) {
     return bad("approach_time", c.approach_time_s, "must be in [0, 5] s");
   }
+  if (!(std::isfinite(c.stop_leave_angle_rad) && c.stop_leave_angle_rad >= 0.0 && c.stop_leave_angle_rad <= 1.5)) {
+    return bad("stop_leave_angle", c.stop_leave_angle_rad, "must be in [0, 1.5] rad");
+  }
   if (!(std::isfinite(c.look_behind_turn_rad) && c.look_behind_turn_rad >= 0.0 && c.look_behind_turn_rad <= kPi)) {
     return bad("look_behind_turn", c.look_behind_turn_rad, "must be in [0, pi] rad");
   }

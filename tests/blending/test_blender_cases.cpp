@@ -198,6 +198,36 @@ TEST_P(BlendCase, InsideStopDistanceNoMotionTowardButAwayIsFree) {
   EXPECT_NEAR(out.command.vx, out.target.vx, 1e-9);
 }
 
+TEST_P(BlendCase, InsideStopDistanceTheLeaveConeForbidsSlidingAlongTheObstacle) {
+  // An obstacle dead ahead inside the stop distance, the base already sliding along it to the
+  // left at 0.2 m/s. With a 30 deg leave angle a slide is not allowed: the command must point at
+  // least 30 deg from the tangent, away from the obstacle (vy <= -tan(30 deg) vx with vx <= 0,
+  // i.e. |vy| <= |vx| tan(60 deg)). It slows within the acceleration limit and keeps backing off.
+  BlendConfig cfg;
+  cfg.stop_leave_angle_rad = 0.5236;
+  BlendInput in = free_input({0.0, 0.2, 0.0}, {0.0, 0.2, 0.0});
+  in.clearance_m = 0.05;
+  in.obstacle_direction = {1.0, 0.0};
+  in.dt = 0.02;
+  Twist2 previous = in.previous;
+  for (int k = 0; k < 200; ++k) {
+    in.previous = previous;
+    const BlendOutput out = run(cfg, in);
+    EXPECT_LE(norm(out.command.linear() - previous.linear()), 0.3 * in.dt + 1e-9);  // the limit
+    EXPECT_LE(out.command.vx, kTol);                                               // never toward
+    previous = out.command;
+  }
+  // Settled: inside the cone (here at rest or backing off, never along the tangent).
+  const double tangential = std::fabs(previous.vy), away = -previous.vx;
+  EXPECT_LE(tangential, away * std::tan(1.0472) + 1e-6);
+  // Without the cone (the pushed mode's default) the slide is allowed: it goes on, changing by
+  // no more than the acceleration limit toward the blend's target.
+  in.previous = {0.0, 0.2, 0.0};
+  const BlendOutput slide = run({}, in);
+  EXPECT_NEAR(slide.command.vx, 0.0, 1e-6);
+  EXPECT_GE(slide.command.vy, 0.2 - 0.3 * in.dt - 1e-9);
+}
+
 TEST_P(BlendCase, BackwardOff) {
   BlendConfig cfg;
   cfg.allow_backward = false;
@@ -332,6 +362,9 @@ TEST(BlendConfigCheck, NamesTheParameter) {
   c = {};
   c.smoothing_weight = -1.0;
   EXPECT_NE(check(c).find("blend.smoothing_weight = -1"), std::string::npos);
+  c = {};
+  c.stop_leave_angle_rad = 1.6;
+  EXPECT_NE(check(c).find("blend.stop_leave_angle_rad = 1.6"), std::string::npos) << check(c);
   c = {};
   c.limits.max_speed = 2.0;
   EXPECT_NE(check(c).find("blend.limits.max_speed = 2"), std::string::npos);

@@ -38,6 +38,12 @@ struct BlendConfig {
                                   ///< so check() requires T >= max_speed / max_accel (1.17 s for
                                   ///< the trial's limits). Then the braking distance is covered too.
   double stop_distance_m = 0.10;  ///< d_stop >= 0: no motion toward an obstacle closer than this
+  /// Inside d_stop, the command must also point at least this far (rad, in [0, pi/2)) off the
+  /// obstacle's tangent, away from it: 0 lets the base slide along it (the pushed mode: the
+  /// person slides along a wall). Follow mode uses 30 deg: a tangent is only tangent to the
+  /// estimate, and Pepper's shell is not round, so sliding past a passer-by it was pressed
+  /// against closed the true gap to contact (zara crowd contacts).
+  double stop_leave_angle_rad = 0.0;
   AccelMode accel_mode = AccelMode::norm;
   bool allow_backward = true;     ///< false: no motion toward the person (finding 2): vx >= 0,
                                   ///< or vx <= 0 when `reversed`

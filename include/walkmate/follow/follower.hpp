@@ -56,6 +56,10 @@ struct FollowerConfig {
   /// collision episodes; seeds 11-40, 194 -> 204 and 2 -> 2 (T = 1.5 s there: 200 and 4);
   /// seeds 71-100, on which nothing was chosen: 197 successes, 2 collision episodes.
   double approach_time_s = 1.0;
+  /// Inside the stop distance the blend lets the base move only at least this far (rad) off the
+  /// nearest obstacle's tangent, away from it (BlendConfig::stop_leave_angle_rad): no sliding
+  /// along a passer-by or a wall the base is all but touching.
+  double stop_leave_angle_rad = 0.5236;
 };
 
 /// Empty when valid; else the first message of the parts' checks.
