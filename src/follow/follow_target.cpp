@@ -234,8 +234,21 @@ Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& perso
     const double speed_now = norm(moving);
     if (speed_now > 1e-6) {
       const double travel = wrap_angle(std::atan2(moving.y, moving.x) - yaw_person);
-      turn = std::clamp(std::clamp(0.0, travel - c.travel_view_rad, travel + c.travel_view_rad),
-                        -c.person_bearing_slack_rad, c.person_bearing_slack_rad);
+      // The least turn that brings `off` (an angle off some laser's centre) within
+      // travel_view of it, as far as the slack allows.
+      const auto least_turn = [&](double off) {
+        return std::clamp(std::clamp(0.0, off - c.travel_view_rad, off + c.travel_view_rad),
+                          -c.person_bearing_slack_rad, c.person_bearing_slack_rad);
+      };
+      turn = least_turn(travel);
+      if (std::fabs(travel - turn) > c.travel_view_rad + 1e-9) {
+        // The travel is too close to the person's bearing for both the front and the side
+        // laser to see one each (the base closing in on the person's path): keep the travel
+        // in the person's side laser instead, beside them.
+        const double off_side = wrap_angle(travel + side * c.person_bearing_rad);
+        const double turn_side = least_turn(off_side);
+        if (std::fabs(off_side - turn_side) <= c.travel_view_rad + 1e-9) turn = turn_side;
+      }
       turn *= std::clamp((speed_now - c.travel_view_min_speed_mps) / (c.travel_view_full_speed_mps - c.travel_view_min_speed_mps), 0.0, 1.0);
     }
     omega = yaw_rate_toward(yaw_person + turn - map_T_base.yaw);

@@ -198,6 +198,21 @@ TEST(FollowHeading, ItIsTheBasesMotionThatIsKeptInView) {
   EXPECT_NEAR(omega_at(pose, {0.3, 0.0}, c, Vec2{0.0, mid}), 0.5 * c.yaw_gain * c.person_bearing_slack_rad, 0.05);
 }
 
+TEST(FollowHeading, TravelTooCloseToThePersonsBearingIsKeptInTheSideLaser) {
+  // The base moves 30 deg from the person's direction (closing in on their path): no yaw within
+  // the slack puts that in the front view (it would need 50 deg), but both fit the side laser's
+  // wedge. The law turns the other way, by 10 deg, so the travel lies 20 deg off the wedge's
+  // centre and the person 10 deg off it on the other side.
+  const FollowConfig c;
+  const Vec2 robot{-0.6, 1.0};
+  const double bearing = std::atan2(-robot.y, -robot.x);
+  const double yaw_person = bearing + c.person_bearing_rad;
+  const double travel = bearing + 0.5236;
+  const double w = omega_at({robot.x, robot.y, yaw_person}, {0.3, 0.0}, c, Vec2{0.3 * std::cos(travel), 0.3 * std::sin(travel)});
+  EXPECT_NEAR(w, c.yaw_gain * (0.5236 - c.travel_view_rad), 0.05);
+  EXPECT_GT(w, 0.0);  // the front view would have asked for a turn the other way
+}
+
 TEST(FollowHeading, AStandingRobotKeepsThePersonAtTheSideLasersCentre) {
   // A person standing within the band: the robot holds still and turns no further than to
   // bring them to the centre of its side laser.

@@ -71,7 +71,9 @@ struct FollowConfig {
   /// leave 30-70.7 deg blind on each side of the front one, and a robot sliding diagonally at
   /// walking pace into that gap met passers-by it could not see (every Willow crowd contact).
   /// 20 deg keeps the person 10 deg inside the side laser's 60 deg wedge; 0 always turns the
-  /// person to the centre.
+  /// person to the centre. Where no turn within it brings the travel into the front view (the
+  /// travel within 40 deg of the person's bearing), the travel is kept in the person's side
+  /// laser instead, if it fits there.
   double person_bearing_slack_rad = 0.349066;
   /// Half the front view the travel direction is kept in (rad): the front laser's 30 deg less a
   /// margin of 10 deg.
