@@ -32,7 +32,7 @@ std::string check(const BlendConfig& c) {
                                              " s so that the clearance rule stays reachable when braking");
   }
   if (!in(c.stop_distance_m, 0.0, 2.0)) return bad("stop_distance_m", c.stop_distance_m, "must be in [0, 2] m");
-  if (!(in(c.stop_leave_angle_rad, 0.0, 1.5))) return bad("stop_leave_angle_rad", c.stop_leave_angle_rad, "must be in [0, 1.5] rad");
+  if (!in(c.stop_leave_angle_rad, 0.0, 1.5)) return bad("stop_leave_angle_rad", c.stop_leave_angle_rad, "must be in [0, 1.5] rad");
   if (c.max_evaluations < 1 || c.max_evaluations > 100000) {
     return bad("max_evaluations", c.max_evaluations, "must be in [1, 100000]");
   }

@@ -16,6 +16,28 @@ std::string bad(const char* key, double value, const char* rule) {
 }
 bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
+// How far to turn off the person-centred yaw so that the base's travel (`travel`: its angle
+// off the nose at that yaw) is seen: within travel_view of the nose if the slack allows,
+// else within travel_view of the person's side laser (the laser's centre is `side_centre` off
+// the nose) if that fits, else as near the front view as the slack allows. Scaled by the
+// speed ramp.
+double travel_turn(const FollowConfig& c, double travel, double side_centre, double speed) noexcept {
+  const auto least_turn = [&c](double off) {  // off: the travel's angle off a laser's centre
+    return std::clamp(std::clamp(0.0, off - c.travel_view_rad, off + c.travel_view_rad), -c.person_bearing_slack_rad,
+                      c.person_bearing_slack_rad);
+  };
+  double turn = least_turn(travel);
+  if (std::fabs(travel - turn) > c.travel_view_rad + 1e-9) {
+    // Too close to the person's bearing for the front and the side laser to see one each
+    // (the base closing in on the person's path): keep the travel in the person's side laser.
+    const double off_side = wrap_angle(travel - side_centre);
+    const double turn_side = least_turn(off_side);
+    if (std::fabs(off_side - turn_side) <= c.travel_view_rad + 1e-9) turn = turn_side;
+  }
+  const double ramp = (speed - c.travel_view_min_speed_mps) / (c.travel_view_full_speed_mps - c.travel_view_min_speed_mps);
+  return turn * std::clamp(ramp, 0.0, 1.0);
+}
+
 Vec2 clamp_norm(Vec2 v, double max) {
   const double n = norm(v);
   return n > max ? v * (max / n) : v;
@@ -229,28 +251,11 @@ Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& perso
   if (norm(to_person) > 1e-6) {
     const double bearing = std::atan2(to_person.y, to_person.x);
     const double yaw_person = bearing + side * c.person_bearing_rad;
-    double turn = 0.0;  // off yaw_person
     const Vec2 moving = have_travel_ ? travel_ : v;
-    const double speed_now = norm(moving);
-    if (speed_now > 1e-6) {
-      const double travel = wrap_angle(std::atan2(moving.y, moving.x) - yaw_person);
-      // The least turn that brings `off` (an angle off some laser's centre) within
-      // travel_view of it, as far as the slack allows.
-      const auto least_turn = [&](double off) {
-        return std::clamp(std::clamp(0.0, off - c.travel_view_rad, off + c.travel_view_rad),
-                          -c.person_bearing_slack_rad, c.person_bearing_slack_rad);
-      };
-      turn = least_turn(travel);
-      if (std::fabs(travel - turn) > c.travel_view_rad + 1e-9) {
-        // The travel is too close to the person's bearing for both the front and the side
-        // laser to see one each (the base closing in on the person's path): keep the travel
-        // in the person's side laser instead, beside them.
-        const double off_side = wrap_angle(travel + side * c.person_bearing_rad);
-        const double turn_side = least_turn(off_side);
-        if (std::fabs(off_side - turn_side) <= c.travel_view_rad + 1e-9) turn = turn_side;
-      }
-      turn *= std::clamp((speed_now - c.travel_view_min_speed_mps) / (c.travel_view_full_speed_mps - c.travel_view_min_speed_mps), 0.0, 1.0);
-    }
+    const double moving_speed = norm(moving);
+    const double turn = moving_speed > 1e-6 ? travel_turn(c, wrap_angle(std::atan2(moving.y, moving.x) - yaw_person),
+                                                          -side * c.person_bearing_rad, moving_speed)
+                                            : 0.0;
     omega = yaw_rate_toward(yaw_person + turn - map_T_base.yaw);
   }
   diag_.place = place;
