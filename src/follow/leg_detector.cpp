@@ -202,6 +202,43 @@ void LegDetector::consider_segment(int laser, int first, int last, const Pose2& 
   if (before < 0 || after < 0 || before + after < 1) return;
   if (ring && n >= beams) return;
 
+  // Two tracked people close together along the line of sight (a passer-by crossing in front of
+  // the followed person) can leave one continuous contour. Its centre lies between them and
+  // both tracks then compete for it: the nearer one drifts and takes over the other's
+  // identity. Each point goes to the nearest predicted person within hint_radius_m (points near
+  // none stay with their neighbours); where the owner changes, the contour is cut and each piece
+  // is judged on its own.
+  if (hint_count_ >= 2 && n >= 2) {
+    int piece_first = first, piece_owner = -1;
+    for (int j = first; j <= last; ++j) {
+      const int o = nearest_hint(points_[at(j)]);
+      if (o < 0 || o == piece_owner) continue;
+      if (piece_owner >= 0) {
+        shape_segment(laser, piece_first, j - 1, map_T_sensor, beam_gap);
+        piece_first = j;
+      }
+      piece_owner = o;
+    }
+    shape_segment(laser, piece_first, last, map_T_sensor, beam_gap);
+    return;
+  }
+  shape_segment(laser, first, last, map_T_sensor, beam_gap);
+}
+
+int LegDetector::nearest_hint(Vec2 p) const noexcept {
+  int best = -1;
+  double best_d2 = config_.hint_radius_m * config_.hint_radius_m;
+  for (int h = 0; h < hint_count_; ++h) {
+    const double d2 = squared_norm(hints_[static_cast<std::size_t>(h)] - p);
+    if (d2 < best_d2) { best_d2 = d2; best = h; }
+  }
+  return best;
+}
+
+void LegDetector::shape_segment(int laser, int first, int last, const Pose2& map_T_sensor, double beam_gap) noexcept {
+  const int n = last - first + 1;
+  const int beams = lasers_[static_cast<std::size_t>(laser)].beam_count;
+  const auto at = [beams](int j) { return static_cast<std::size_t>(j % beams); };
   Vec2 mean;
   double range_sum = 0.0;
   for (int j = first; j <= last; ++j) {
@@ -248,20 +285,11 @@ void LegDetector::pair_segments(PersonCandidates& out) noexcept {
   candidate_count_ = 0;
   const auto free_leg = [&](int j) { return !segments_[at(j)].body_sized && !used_[at(j)]; };
   // The tracked person each leg is near (-1: none within hint_radius_m).
-  const double hint2 = config_.hint_radius_m * config_.hint_radius_m;
-  const auto owner = [&](int j) {
-    int best = -1;
-    double best_d2 = hint2;
-    for (int h = 0; h < hint_count_; ++h) {
-      const double d2 = squared_norm(hints_[at(h)] - segments_[at(j)].centre);
-      if (d2 < best_d2) { best_d2 = d2; best = h; }
-    }
-    return best;
-  };
-  for (int j = 0; j < n; ++j) owner_[at(j)] = owner(j);
-  const auto compatible = [&](int i, int j) {
-    return owner_[at(i)] < 0 || owner_[at(j)] < 0 || owner_[at(i)] == owner_[at(j)];
-  };
+  for (int j = 0; j < n; ++j) owner_[at(j)] = nearest_hint(segments_[at(j)].centre);
+  // Legs near the same tracked person, or both near nobody. A tracked person's one visible leg
+  // and a stranger's leg beside it would pair into a midpoint between them, and that midpoint
+  // pulls the person's track toward the stranger.
+  const auto compatible = [&](int i, int j) { return owner_[at(i)] == owner_[at(j)]; };
   const auto nearest = [&](int i, int skip, double limit2, double& d2_out) {
     int best = -1;
     for (int j = 0; j < n; ++j) {

@@ -151,6 +151,68 @@ TEST(LegDetector, TrackHintsKeepSideBySideWalkersApart) {
   EXPECT_LT(std::min(norm(out[0].position - b), norm(out[1].position - b)), 0.08);
 }
 
+TEST(LegDetector, ATrackedPersonsLegDoesNotPairWithAStrangersLeg) {
+  // The tracked person shows one leg (the other hidden); a newcomer's leg 0.4 m beyond it, far
+  // from every track. Without hints the two pair, and the midpoint pulled the person's track
+  // toward the newcomer until it followed them; with hints a leg near a tracked person pairs only
+  // with another leg near that same person.
+  const SensorLayout layout = test::ring_layout(720);
+  LegDetector d;
+  d.configure(layout, LegDetectorConfig{});
+  Scene scene;
+  const Vec2 person{2.0, 0.0}, leg{2.0, 0.1}, stranger{2.0, 0.5};
+  scene.circles.push_back({leg, 0.06});
+  scene.circles.push_back({stranger, 0.06});
+  PersonCandidates out;
+  ASSERT_EQ(run(d, layout, Pose2{}, scene, out), Status::ok);
+  ASSERT_EQ(out.count, 1);
+  EXPECT_EQ(out[0].kind, CandidateKind::leg_pair);
+  d.set_hints(&person, 1);
+  ASSERT_EQ(run(d, layout, Pose2{}, scene, out), Status::ok);
+  ASSERT_EQ(out.count, 2);
+  EXPECT_EQ(out[0].kind, CandidateKind::single_leg);
+  EXPECT_EQ(out[1].kind, CandidateKind::single_leg);
+  const PersonCandidate* c = nearest(out, person);
+  ASSERT_NE(c, nullptr);
+  EXPECT_LT(norm(c->position - leg), 0.08);
+}
+
+TEST(LegDetector, TrackHintsCutOneContourOfTwoPeopleInTwo) {
+  // Two bodies touching side by side in the right laser's view, 1.1 m away: Pepper's beams
+  // (4 deg apart) see one continuous contour, a body-wide blob whose centre lies between them.
+  // A passer-by brushing past the followed person this way is how the person's track went over
+  // to the stranger; with the tracker's hints the contour is cut where the nearest person
+  // changes, and each piece is a candidate near its own person.
+  const SensorLayout layout = pepper_sensor_layout();
+  LegDetector d;
+  d.configure(layout, LegDetectorConfig{});
+  const double bearing = -100.7 * kPi / 180.0;  // the right laser's centre
+  const Vec2 a = rotate({1.1, 0.0}, bearing);
+  const Vec2 b = a + rotate({0.0, 0.46}, bearing);  // beside a across the line of sight
+  Scene scene;
+  scene.circles.push_back({a, 0.25});
+  scene.circles.push_back({b, 0.2});
+  PersonCandidates out;
+  ASSERT_EQ(run(d, layout, Pose2{}, scene, out), Status::ok);
+  ASSERT_EQ(out.count, 1);  // the merge the cut is for
+  EXPECT_EQ(out[0].kind, CandidateKind::blob);
+  EXPECT_GT(norm(out[0].position - a), 0.12);
+  EXPECT_GT(norm(out[0].position - b), 0.12);
+  const Vec2 hints[] = {a, b};
+  d.set_hints(hints, 2);
+  ASSERT_EQ(run(d, layout, Pose2{}, scene, out), Status::ok);
+  ASSERT_EQ(out.count, 2);
+  for (const Vec2& p : {a, b}) {
+    const PersonCandidate* c = nearest(out, p);
+    ASSERT_NE(c, nullptr);
+    EXPECT_LT(norm(c->position - p), 0.12) << p.x << "," << p.y;
+  }
+  // One hint alone never cuts a contour (a person's own body stays one candidate).
+  d.set_hints(hints, 1);
+  ASSERT_EQ(run(d, layout, Pose2{}, scene, out), Status::ok);
+  EXPECT_EQ(out.count, 1);
+}
+
 TEST(LegDetector, RejectsBadFramesAndWorksOnSensorFrames) {
   const SensorLayout layout = pepper_sensor_layout();
   LegDetector d;

@@ -47,8 +47,10 @@ struct LegDetectorConfig {
   double max_range_m = 8.0;
   /// Segments with more points than this are walls or furniture, whatever their width.
   int max_segment_points = 60;
-  /// Track hints (see set_hints()): two legs each within this distance of a different tracked
-  /// person are not paired (m): people walking side by side would otherwise merge.
+  /// Track hints (see set_hints()): a leg within this distance of a tracked person pairs only
+  /// with another leg near that same person, and legs near no one only with each other (m):
+  /// people walking side by side, or a stranger's leg beside the person's one visible leg, would
+  /// otherwise merge. A contour whose points lie near two tracked people is cut between them.
   double hint_radius_m = 0.4;
 };
 
@@ -92,7 +94,8 @@ class LegDetector {
                 PersonCandidates& out) noexcept;
 
   /// Where tracked people are expected (map frame) for the next detect(): pairing does not join
-  /// legs that belong to two different people. At most kMaxHints; an empty set switches it off.
+  /// legs that belong to two different people, and one contour over two people is cut in two.
+  /// At most kMaxHints; an empty set switches it off.
   static constexpr int kMaxHints = 32;
   void set_hints(const Vec2* positions, int count) noexcept;
 
@@ -104,6 +107,9 @@ class LegDetector {
   void scan_segments(int laser, const Pose2& map_T_base, const ScanView& scan) noexcept;
   // first..last are beam indices that may run past the end of a full ring (taken modulo).
   void consider_segment(int laser, int first, int last, const Pose2& map_T_sensor, double beam_gap, bool ring) noexcept;
+  // The shape test of one contour (or piece of one) that stands free; adds it to segments_.
+  void shape_segment(int laser, int first, int last, const Pose2& map_T_sensor, double beam_gap) noexcept;
+  int nearest_hint(Vec2 p) const noexcept;  // -1: none within hint_radius_m
   void pair_segments(PersonCandidates& out) noexcept;
 
   LegDetectorConfig config_;
