@@ -39,7 +39,7 @@ walkmate_add_test(test_reliability MODULES bench controller
 file(GLOB regression_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.cpp")
 walkmate_add_test(test_regressions MODULES map scenario perception SOURCES ${regression_sources} LABELS regressions)
 walkmate_add_test(test_followsim MODULES bench controller
-  SOURCES followsim/test_crowd.cpp followsim/test_follow_closed_loop.cpp followsim/shadow_tracking.cpp
+  SOURCES followsim/test_crowd.cpp followsim/test_follow_closed_loop.cpp
   TIMEOUT 900 LABELS follow)
 # <- further module test suites go here
 

@@ -88,6 +88,7 @@ RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim:
     fm.mean_distance_m = follow_sum / n;
     fm.in_band_fraction = in_band / n;
     if (log.steps.empty()) fm.min_distance_m = 0.0;
+    fm.tracking = compute_tracking(log);
     m.follow = fm;
     const double last = log.steps.empty() ? -1.0 : log.steps.back().person_distance;
     const bool in_band_at_end = last >= config.follow_band_min_m && last <= config.follow_band_max_m;
@@ -96,6 +97,43 @@ RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim:
     m.success = m.reached_goal && m.collisions == 0;
   }
   return m;
+}
+
+TrackingMetrics compute_tracking(const sim::RunLog& log) {
+  TrackingMetrics f;
+  std::vector<double> errors;
+  errors.reserve(log.steps.size());
+  int designated = 0, wrong = 0, last_id = 0;
+  bool was_tracking = false;
+  double first_t = -1.0, last_t = 0.0;
+  for (const sim::StepRecord& r : log.steps) {
+    const FollowedPersonOutput& e = r.person_estimate;
+    if (e.track_id != 0 && first_t < 0.0) first_t = r.t;
+    if (first_t < 0.0) continue;
+    ++designated;
+    last_t = r.t;
+    if (e.tracking) {
+      const double err = norm(e.position - r.person);
+      errors.push_back(err);
+      if (err > TrackingMetrics::kWrongPersonM) ++wrong;
+    }
+    if (was_tracking && !e.tracking) ++f.losses;
+    if (e.track_id != 0 && last_id != 0 && e.track_id != last_id) ++f.id_switches;
+    if (e.track_id != 0) last_id = e.track_id;
+    was_tracking = e.tracking;
+  }
+  if (designated == 0) return f;
+  f.tracking_fraction = static_cast<double>(errors.size()) / designated;
+  if (!errors.empty()) {
+    double sum = 0.0;
+    for (double x : errors) sum += x;
+    f.mean_error_m = sum / static_cast<double>(errors.size());
+    f.p95_error_m = percentile(errors, 95.0);
+    f.wrong_person_fraction = static_cast<double>(wrong) / static_cast<double>(errors.size());
+  }
+  const double minutes = (last_t - first_t) / 60.0;
+  f.id_switches_per_min = minutes > 1e-9 ? f.id_switches / minutes : 0.0;
+  return f;
 }
 
 std::vector<std::string> check_expect(const Scenario& s, const RunMetrics& m) {

@@ -42,6 +42,14 @@ json row_json(const ScenarioResult& r) {
                      {"mean_distance_m", num(m.follow->mean_distance_m)},
                      {"in_band_fraction", num(m.follow->in_band_fraction)},
                      {"band_m", {num(m.follow->band_min_m), num(m.follow->band_max_m)}}};
+      const TrackingMetrics& t = m.follow->tracking;
+      j["follow"]["tracking"] = {{"tracking_fraction", num(t.tracking_fraction)},
+                                 {"mean_error_m", num(t.mean_error_m)},
+                                 {"p95_error_m", num(t.p95_error_m)},
+                                 {"id_switches", t.id_switches},
+                                 {"id_switches_per_min", num(t.id_switches_per_min)},
+                                 {"wrong_person_fraction", num(t.wrong_person_fraction)},
+                                 {"losses", t.losses}};
     }
     j["expect_met"] = r.expect_failures.empty();
     j["expect_failures"] = r.expect_failures;

@@ -27,6 +27,7 @@ Status FollowReactiveController::step(const StepInput& in, StepOutput& out) noex
   }
   last_now_ = in.now;
   Twist2 wanted{};
+  out.followed_person = FollowedPersonOutput{};
   Status status = Status::ok;
   if (!in.map_T_base.fresh(in.now, config_.odometry_timeout_s) || !is_finite(in.map_T_base.value)) {
     status = Status::input_stale_odometry;
@@ -39,6 +40,8 @@ Status FollowReactiveController::step(const StepInput& in, StepOutput& out) noex
     }
     Twist2 u;
     status = follower_.step(in.now, in.map_T_base.value, in.sensors, in.person, u);
+    const FollowedPerson& target = follower_.target();
+    out.followed_person = {target.track_id(), target.state() == TargetState::tracking, target.predicted_position(in.now)};
     out.intent = u;
     const double rc = clearance_.compliance(law_, in, out);
     if (is_ok(status)) wanted = {u.vx * rc, u.vy * rc, u.omega * rc};

@@ -308,6 +308,8 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     }
     if (pose_ok) m.follower.set_travel(map_T_base.rotate_vector(m.safety.last_command().linear()));
     mode_status = m.follower.step(in.now, map_T_base, in.sensors, in.person, u_h);
+    const FollowedPerson& target = m.follower.target();
+    out.followed_person = {target.track_id(), target.state() == TargetState::tracking, target.predicted_position(in.now)};
     pace = u_h.speed();
     // Waiting and searching are normal follow states with their own motion (slowing down,
     // turning to look, looking behind at the start): only a fault holds the base still.

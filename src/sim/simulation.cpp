@@ -187,6 +187,7 @@ RunLog Simulation::run(Controller& controller) const {
     r.nearest = truth.kind;
     r.contact = contact_now;
     if (follow) r.person_distance = point_polygon_distance(footprint_map, ps.position);
+    r.person_estimate = out.followed_person;
     // The controller's own account when it gives one: the blend row plans inline (simulation
     // only), and that planning is the worker thread's job on the robot, not the step's.
     r.step_us = out.step_duration_s > 0.0 ? out.step_duration_s * 1e6 : std::chrono::duration<double, std::micro>(t1 - t0).count();

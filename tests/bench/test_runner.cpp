@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "walkmate/bench/metrics.hpp"
 #include "walkmate/bench/runner.hpp"
 
 using namespace walkmate;
@@ -138,8 +139,52 @@ TEST(BenchRunner, FollowModeReportsFollowFigures) {
   EXPECT_GT(r.metrics->follow->mean_distance_m, 0.3);
   EXPECT_GE(r.metrics->follow->in_band_fraction, 0.0);
   EXPECT_LE(r.metrics->follow->in_band_fraction, 1.0);
+  // The controller's own estimate of the person, scored against the simulator's person.
+  const TrackingMetrics& t = r.metrics->follow->tracking;
+  EXPECT_GT(t.tracking_fraction, 0.95);
+  EXPECT_GT(t.mean_error_m, 0.0);
+  EXPECT_LT(t.mean_error_m, 0.2);
+  EXPECT_LE(t.p95_error_m, 0.4);
+  EXPECT_EQ(t.wrong_person_fraction, 0.0);
   const std::string text = results_json_text({r});
   EXPECT_NE(text.find("\"in_band_fraction\""), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const nlohmann::json& tj = j["scenarios"][0]["follow"]["tracking"];
+  for (const char* key : {"tracking_fraction", "mean_error_m", "p95_error_m", "id_switches", "id_switches_per_min",
+                          "wrong_person_fraction", "losses"}) {
+    EXPECT_TRUE(tj.contains(key)) << key;
+  }
+}
+
+TEST(BenchMetrics, TrackingFiguresCountErrorsSwitchesAndLosses) {
+  // 60 s at 10 Hz, designated from t = 1 s: on the person (0.1 m off) until 20 s, lost for 1 s,
+  // back on a new track 2 m off (someone else) until 30 s, then on the person again.
+  sim::RunLog log;
+  for (int k = 0; k < 600; ++k) {
+    sim::StepRecord r;
+    r.t = 0.1 * k;
+    r.person = {0.5 * r.t, 1.0};
+    FollowedPersonOutput& e = r.person_estimate;
+    if (r.t >= 1.0 - 1e-9) {
+      e.track_id = r.t < 21.0 ? 4 : r.t < 30.0 ? 9 : 12;
+      e.tracking = !(r.t >= 20.0 && r.t < 21.0);
+      e.position = r.person + Vec2{0.0, (r.t >= 21.0 && r.t < 30.0) ? 2.0 : 0.1};
+    }
+    log.steps.push_back(r);
+  }
+  const TrackingMetrics t = compute_tracking(log);
+  EXPECT_NEAR(t.tracking_fraction, 580.0 / 590.0, 1e-9);
+  EXPECT_NEAR(t.wrong_person_fraction, 90.0 / 580.0, 1e-9);
+  EXPECT_NEAR(t.mean_error_m, (490 * 0.1 + 90 * 2.0) / 580.0, 1e-9);
+  EXPECT_NEAR(t.p95_error_m, 2.0, 1e-9);
+  EXPECT_EQ(t.id_switches, 2);
+  EXPECT_NEAR(t.id_switches_per_min, 2.0 / (58.9 / 60.0), 1e-9);
+  EXPECT_EQ(t.losses, 1);
+  // Nobody designated: all zero.
+  for (sim::StepRecord& r : log.steps) r.person_estimate = {};
+  const TrackingMetrics none = compute_tracking(log);
+  EXPECT_EQ(none.tracking_fraction, 0.0);
+  EXPECT_EQ(none.id_switches, 0);
 }
 
 TEST(BenchRunner, UnknownControllerIsAnErrorRow) {

@@ -3,16 +3,16 @@
 // real building), each run with several seeds by the benchmark's blend controller. The issue's
 // goals: no collision, success >= 90 %, never closer than 0.3 m to the person, in the band
 // >= 85 % of the time. The followed person's tracking is judged against the simulator's ground
-// truth through a shadow follower.
+// truth from the controller's own estimate (StepOutput::followed_person), as the benchmark does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 #include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "followsim/shadow_tracking.hpp"
 #include "walkmate/bench/metrics.hpp"
 #include "walkmate/bench/runner.hpp"
 #include "walkmate/sim/simulation.hpp"
@@ -23,7 +23,6 @@ namespace {
 struct Outcome {
   std::string name;
   bench::RunMetrics metrics;
-  followsim::TrackingFigures tracking;
 };
 
 Outcome run(const std::string& file, std::uint64_t seed, const std::string& controller) {
@@ -31,10 +30,9 @@ Outcome run(const std::string& file, std::uint64_t seed, const std::string& cont
   s.seed = seed;
   const sim::Simulation simulation(s);
   const bench::ControllerSetup setup{s, simulation.prior_map(), simulation.config().layout};
-  followsim::ShadowFollower shadow(bench::make_controller(controller, setup), s, simulation.config().layout);
-  const sim::RunLog log = simulation.run(shadow);
-  return Outcome{s.name + " seed " + std::to_string(seed), bench::compute_metrics(s, log, simulation.config()),
-                 followsim::tracking_figures(shadow.samples(), log)};
+  const std::unique_ptr<Controller> c = bench::make_controller(controller, setup);
+  const sim::RunLog log = simulation.run(*c);
+  return Outcome{s.name + " seed " + std::to_string(seed), bench::compute_metrics(s, log, simulation.config())};
 }
 
 const std::vector<std::string> kScenarios = {
@@ -63,20 +61,21 @@ SuiteFigures run_suite(int seeds) {
   SuiteFigures f;
   for (const Outcome& o : out) {
     const bench::FollowMetrics& fm = *o.metrics.follow;
+    const bench::TrackingMetrics& tr = fm.tracking;
     std::printf("%-44s success %d, collisions %d, min distance %.2f m, in band %.2f, time %.1f s; tracking %.2f, "
                 "error mean %.2f m, id switches %.2f/min, wrong person %.2f\n",
                 o.name.c_str(), o.metrics.success, o.metrics.collisions, fm.min_distance_m, fm.in_band_fraction,
-                o.metrics.time_s, o.tracking.tracking_fraction, o.tracking.mean_error_m, o.tracking.id_switches_per_min,
-                o.tracking.wrong_person_fraction);
+                o.metrics.time_s, tr.tracking_fraction, tr.mean_error_m, tr.id_switches_per_min,
+                tr.wrong_person_fraction);
     ++f.runs;
     f.successes += o.metrics.success ? 1 : 0;
     f.collisions += o.metrics.collisions;
     f.in_band_runs += fm.in_band_fraction >= 0.85 ? 1 : 0;
     f.min_distance_m = std::min(f.min_distance_m, fm.min_distance_m);
     f.mean_in_band += fm.in_band_fraction / static_cast<double>(out.size());
-    f.mean_error_m += o.tracking.mean_error_m / static_cast<double>(out.size());
-    f.id_switches_per_min += o.tracking.id_switches_per_min / static_cast<double>(out.size());
-    f.wrong_person += o.tracking.wrong_person_fraction / static_cast<double>(out.size());
+    f.mean_error_m += tr.mean_error_m / static_cast<double>(out.size());
+    f.id_switches_per_min += tr.id_switches_per_min / static_cast<double>(out.size());
+    f.wrong_person += tr.wrong_person_fraction / static_cast<double>(out.size());
   }
   std::printf("follow suite: %d runs, success %d (%.0f %%), collisions %d, in band >= 0.85 in %d, mean in band %.3f, "
               "min distance %.2f m; tracking error %.2f m, %.2f id switches/min, wrong person %.3f\n",
@@ -86,17 +85,17 @@ SuiteFigures run_suite(int seeds) {
 }
 
 // What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10):
-// 90 % success, 0 collision episodes, mean in band 0.95, min distance 0.51 m; over 840 runs on
-// seeds 11-130: 95 % success, 0 collision episodes, mean in band 0.95, 776 runs in the band
-// >= 85 % of their time, min distance 0.49 m; these 21 runs: 20 successes, 0 collisions, mean
-// in band 0.95, tracking error 0.06 m. Runs vary a little from machine to machine because the
-// planner's budget is wall-clock time. The misses are mostly at the ends of the walks (the
-// Willow walk and the corner walk end by a wall that holds the base while the person walks up
-// to it) and in the zara crowd (the person's track swapped with a passer-by's that crossed it).
+// 91 % success, 0 collision episodes, mean in band 0.94, min distance 0.51 m, tracking error
+// 0.07 m, wrong person 0.000; over 840 runs on seeds 11-130: 95 % success, 1 collision episode,
+// mean in band 0.95, 786 runs in the band >= 85 % of their time, min distance 0.49 m; these 21
+// runs: 20 successes, 0 collisions, mean in band 0.94, tracking error 0.07 m. Runs vary a little
+// from machine to machine because the planner's budget is wall-clock time. The misses are
+// mostly at the ends of the walks (the Willow walk and the corner walk end by a wall that holds
+// the base while the person walks up to it).
 TEST(FollowClosedLoop, SevenScenariosThreeSeedsEachRegressionFloor) {
   const SuiteFigures f = run_suite(3);
   EXPECT_GE(f.successes, 18) << "of 21";
-  EXPECT_LE(f.collisions, 1);  // 0 in 840 runs: one is a rare event's slack, two a regression
+  EXPECT_LE(f.collisions, 1);  // 1 in 840 runs: one is a rare event's slack, two a regression
   EXPECT_GE(f.mean_in_band, 0.9);
   EXPECT_GE(f.min_distance_m, 0.3);  // issue 9's gate; 0.49 m is the minimum over 840 runs
   EXPECT_LE(f.wrong_person, 0.02) << "the robot must (almost) never follow somebody else";
@@ -105,7 +104,7 @@ TEST(FollowClosedLoop, SevenScenariosThreeSeedsEachRegressionFloor) {
 // Issue 9's acceptance gates over 70 runs: no collision, success >= 90 %, min distance >= 0.3 m,
 // in the band >= 85 % of the time (over the suite; the figures also give how many runs are).
 // Disabled in CI, not because it fails (see the figures above) but because contacts are rare
-// events that depend on the wall-clock planner: 0 in 840 runs bounds their rate below 0.4 % per
+// events that depend on the wall-clock planner: 1 in 840 runs puts their rate near 0.1-0.5 % per
 // run, which still fails a 70-run gate now and then. Run it with
 // `--gtest_also_run_disabled_tests`; the regression floor above runs on every build.
 TEST(FollowClosedLoop, DISABLED_IssueGatesOverTenSeeds) {

@@ -15,11 +15,27 @@ struct Percentiles {
   double p50 = 0.0, p99 = 0.0, max = 0.0;
 };
 
+/// How well the controller tracked the person it follows (StepRecord::person_estimate against
+/// the simulator's person), from the first cycle with someone designated.
+struct TrackingMetrics {
+  double tracking_fraction = 0.0;      ///< of the cycles after designation, with the track updated
+  double mean_error_m = 0.0;           ///< estimate to the true person, while tracking
+  double p95_error_m = 0.0;
+  int id_switches = 0;                 ///< the followed track id changed (re-acquisitions included)
+  double id_switches_per_min = 0.0;
+  double wrong_person_fraction = 0.0;  ///< of the tracking cycles, the estimate > kWrongPersonM off
+  int losses = 0;                      ///< tracking -> lost or nobody
+  /// Farther than this from the true person, the estimate is taken to be on someone else: more
+  /// than a person's width, well beyond the tracker's error on the person (0.05-0.1 m).
+  static constexpr double kWrongPersonM = 0.6;
+};
+
 struct FollowMetrics {
   double min_distance_m = 0.0;
   double mean_distance_m = 0.0;
   double in_band_fraction = 0.0;
   double band_min_m = 0.0, band_max_m = 0.0;  ///< extension: the band used
+  TrackingMetrics tracking;                   ///< extension
 };
 
 struct RunMetrics {
@@ -47,6 +63,9 @@ struct RunMetrics {
 
 /// Figures of one run. band: the follow band (footprint to person, m).
 RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim::SimConfig& config);
+
+/// The tracking figures of a follow run (all zero when nobody was ever designated).
+TrackingMetrics compute_tracking(const sim::RunLog& log);
 
 /// The expect block's checks that failed (empty: met, or nothing expected), one line each, e.g.
 /// "collisions = 2, expected 0".

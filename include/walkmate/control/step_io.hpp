@@ -43,6 +43,15 @@ enum class Fallback : std::uint8_t {
 };
 const char* to_string(Fallback f) noexcept;
 
+/// Follow mode: the followed person as the controller estimates them (left at the defaults in
+/// the pushed modes). What a clinician's display shows, and what the benchmark scores the
+/// tracking by against the simulator's ground truth.
+struct FollowedPersonOutput {
+  int track_id = 0;       ///< the followed track; 0 while nobody is designated
+  bool tracking = false;  ///< the track is being updated (false: lost, or nobody designated)
+  Vec2 position;          ///< map frame (m), predicted to this cycle; the last estimate when lost
+};
+
 struct StepOutput {
   Twist2 command;                ///< base frame; always within every limit
   Status status = Status::not_configured;
@@ -59,6 +68,7 @@ struct StepOutput {
   Fallback fallback = Fallback::none;
   int solver_evaluations = 0;
   double step_duration_s = 0.0;  ///< wall-clock time of this step
+  FollowedPersonOutput followed_person;
 };
 
 }  // namespace walkmate

@@ -59,6 +59,7 @@ struct StepRecord {
   TruthKind nearest = TruthKind::none;
   bool contact = false;         ///< the footprint touches something this cycle
   double person_distance = 0.0; ///< follow: footprint to the person's body (m)
+  FollowedPersonOutput person_estimate;  ///< follow: the controller's estimate of the person
   double step_us = 0.0;         ///< wall-clock time of controller.step()
   double knee_temperature = 0.0;
 };
