@@ -202,8 +202,8 @@ void LegDetector::consider_segment(int laser, int first, int last, const Pose2& 
   if (before < 0 || after < 0 || before + after < 1) return;
   if (ring && n >= beams) return;
 
-  // Two tracked people close together along the line of sight (a passer-by crossing in front of
-  // the followed person) can leave one continuous contour. Its centre lies between them and
+  // Two tracked people touching (a passer-by brushing past the followed person) can leave one
+  // continuous contour in Pepper's sparse beams. Its centre lies between them and
   // both tracks then compete for it: the nearer one drifts and takes over the other's
   // identity. Each point goes to the nearest predicted person within hint_radius_m (points near
   // none stay with their neighbours); where the owner changes, the contour is cut and each piece

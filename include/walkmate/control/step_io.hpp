@@ -49,7 +49,8 @@ const char* to_string(Fallback f) noexcept;
 struct FollowedPersonOutput {
   int track_id = 0;       ///< the followed track; 0 while nobody is designated
   bool tracking = false;  ///< the track is being updated (false: lost, or nobody designated)
-  Vec2 position;          ///< map frame (m), predicted to this cycle; the last estimate when lost
+  Vec2 position;          ///< map frame (m), predicted to this cycle (once lost, for at most the
+                          ///< target's prediction horizon past the last measurement)
 };
 
 struct StepOutput {
