@@ -87,7 +87,8 @@ SuiteFigures run_suite(int seeds) {
 // What follow mode achieves today, as a regression floor. Measured over 70 runs (seeds 1-10):
 // 91 % success, 0 collision episodes, mean in band 0.94, min distance 0.51 m, tracking error
 // 0.07 m, wrong person 0.000; over 840 runs on seeds 11-130: 95 % success, 1 collision episode,
-// mean in band 0.95, 786 runs in the band >= 85 % of their time, min distance 0.49 m; these 21
+// mean in band 0.95, 783 runs in the band >= 85 % of their time, min distance 0.49 m, wrong
+// person 0.003 (8 runs where a recorded pedestrian overlaps the person for seconds); these 21
 // runs: 20 successes, 0 collisions, mean in band 0.94, tracking error 0.07 m. Runs vary a little
 // from machine to machine because the planner's budget is wall-clock time. The misses are
 // mostly at the ends of the walks (the Willow walk and the corner walk end by a wall that holds
