@@ -208,21 +208,17 @@ void LegDetector::consider_segment(int laser, int first, int last, const Pose2& 
   // identity. Each point goes to the nearest predicted person within hint_radius_m (points near
   // none stay with their neighbours); where the owner changes, the contour is cut and each piece
   // is judged on its own.
-  if (hint_count_ >= 2 && n >= 2) {
-    int piece_first = first, piece_owner = -1;
-    for (int j = first; j <= last; ++j) {
-      const int o = nearest_hint(points_[at(j)]);
-      if (o < 0 || o == piece_owner) continue;
-      if (piece_owner >= 0) {
-        shape_segment(laser, piece_first, j - 1, map_T_sensor, beam_gap);
-        piece_first = j;
-      }
-      piece_owner = o;
+  int piece_first = first, piece_owner = -1;
+  for (int j = first; j <= last && hint_count_ >= 2; ++j) {
+    const int o = nearest_hint(points_[at(j)]);
+    if (o < 0 || o == piece_owner) continue;
+    if (piece_owner >= 0) {
+      shape_segment(laser, piece_first, j - 1, map_T_sensor, beam_gap);
+      piece_first = j;
     }
-    shape_segment(laser, piece_first, last, map_T_sensor, beam_gap);
-    return;
+    piece_owner = o;
   }
-  shape_segment(laser, first, last, map_T_sensor, beam_gap);
+  shape_segment(laser, piece_first, last, map_T_sensor, beam_gap);
 }
 
 int LegDetector::nearest_hint(Vec2 p) const noexcept {
