@@ -61,3 +61,47 @@ function(walkmate_add_test name)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
 endfunction()
+
+# walkmate_link_module_objects(<library> <module>...)
+#   Puts the modules' object files into <library> and links their external dependencies
+#   (privately into a shared library, which records them; publicly from a static one).
+function(walkmate_link_module_objects library)
+  get_target_property(type ${library} TYPE)
+  set(scope PRIVATE)
+  if(type STREQUAL "STATIC_LIBRARY")
+    set(scope PUBLIC)
+  endif()
+  foreach(m IN LISTS ARGN)
+    target_sources(${library} PRIVATE $<TARGET_OBJECTS:walkmate_${m}>)
+    get_target_property(deps walkmate_${m} INTERFACE_LINK_LIBRARIES)
+    foreach(d IN LISTS deps)
+      if(d AND NOT d MATCHES "walkmate_")
+        target_link_libraries(${library} ${scope} ${d})
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
+# walkmate_export_only_public_symbols(<shared library> <module>...)
+#   Exports from the shared library only walkmate's own symbols outside its internal namespaces
+#   (*_detail, detail, yaml, svg): a version script listed from the modules' object files at build
+#   time, so that a new internal function is hidden without anyone listing it.
+function(walkmate_export_only_public_symbols library)
+  set(objects "")
+  foreach(m IN LISTS ARGN)
+    list(APPEND objects $<TARGET_OBJECTS:walkmate_${m}>)
+  endforeach()
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${library}.exports.map)
+  add_custom_command(OUTPUT ${script}
+    COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/export_symbols.sh ${script} ${objects}
+    DEPENDS ${objects} ${PROJECT_SOURCE_DIR}/cmake/export_symbols.sh
+    COMMAND_EXPAND_LISTS VERBATIM
+    COMMENT "Listing the public symbols of ${library}")
+  add_custom_target(${library}_exports DEPENDS ${script})
+  foreach(m IN LISTS ARGN)
+    add_dependencies(${library}_exports walkmate_${m})
+  endforeach()
+  add_dependencies(${library} ${library}_exports)
+  target_link_options(${library} PRIVATE "LINKER:--version-script=${script}")
+  set_property(TARGET ${library} APPEND PROPERTY LINK_DEPENDS ${script})
+endfunction()

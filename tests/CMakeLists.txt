@@ -17,7 +17,7 @@ walkmate_add_module_tests(core)
 walkmate_add_module_tests(map)
 walkmate_add_module_tests(scenario)
 walkmate_add_module_tests(control)
-walkmate_add_module_tests(clearance)
+walkmate_add_module_tests(clearance MODULES reference)
 walkmate_add_module_tests(blending TIMEOUT 900)
 walkmate_add_module_tests(safety)
 walkmate_add_module_tests(body)
@@ -50,6 +50,9 @@ add_test(NAME consumer_find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600 LABELS packaging)
+add_test(NAME library_exports_public_api_only
+  COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:walkmate> -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_exports.cmake)
+set_tests_properties(library_exports_public_api_only PROPERTIES LABELS packaging)
 
 # The validator CLI over the good and the broken fixtures: exit 0 and 2 as the spec says.
 if(TARGET walkmate-bench)

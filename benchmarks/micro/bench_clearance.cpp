@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "clearance/fcl_octree_reference.hpp"
+#include "reference/fcl_octree_reference.hpp"
 #include "walkmate/clearance/footprint_clearance.hpp"
 #include "walkmate/clearance/local_clearance_map.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <random>
 
-#include "clearance/fcl_octree_reference.hpp"
+#include "reference/fcl_octree_reference.hpp"
 #include "clearance/map_fixtures.hpp"
 #include "clearance/polygon_box.hpp"
 #include "clearance/polygon_brute_force.hpp"

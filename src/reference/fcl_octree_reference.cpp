@@ -1,4 +1,4 @@
-#include "clearance/fcl_octree_reference.hpp"
+#include "reference/fcl_octree_reference.hpp"
 
 #include <cmath>
 #include <vector>
