@@ -60,4 +60,7 @@ if(TARGET walkmate-bench)
     COMMAND walkmate-bench validate ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/broken)
   set_tests_properties(bench_validate_reports_every_broken_file PROPERTIES
     PASS_REGULAR_EXPRESSION "11 scenario file\\(s\\) checked, 11 with errors")
+  # test_bench also runs the program itself (shards and merge, bad input beside a good file).
+  target_compile_definitions(test_bench PRIVATE WALKMATE_BENCH_EXE="$<TARGET_FILE:walkmate-bench>")
+  add_dependencies(test_bench walkmate-bench)
 endif()

@@ -1,11 +1,14 @@
-// walkmate-bench run PATH... --out DIR [--jobs N] [--controller NAME...] [--seeds N]: runs scenarios through
-// the simulator, writes DIR/results.json and a picture per scenario, prints a summary table.
+// walkmate-bench run PATH... --out DIR [--jobs N] [--controller NAME...] [--seeds N] [--shard K/N]: runs
+// scenarios through the simulator, writes DIR/results.json and a picture per scenario, prints a
+// summary table. --shard runs one part of the (scenario x seed) list (merge joins the parts).
 // Exit status (spec): 0 all ran and met their expect, 1 some missed it, 2 some could not run.
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +19,7 @@
 namespace walkmate::bench {
 
 int run_suite(const std::vector<std::string>& paths, const std::string& out_dir, int jobs,
-              const std::vector<std::string>& controllers, int seeds) {
+              const std::vector<std::string>& controllers, int seeds, const std::string& shard) {
   for (const std::string& c : controllers) {
     const auto names = controller_names();
     if (std::find(names.begin(), names.end(), c) == names.end()) {
@@ -26,33 +29,29 @@ int run_suite(const std::vector<std::string>& paths, const std::string& out_dir,
       return 2;
     }
   }
+  RunOptions options;
+  try {
+    if (!shard.empty()) options.shard = parse_shard(shard);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
   std::vector<std::string> missing;
   const std::vector<std::string> files = find_scenario_files(paths, &missing);
-  RunOptions options;
   options.controllers = controllers;
   options.jobs = jobs;
   options.out_dir = out_dir;
   options.seeds = seeds;
-  const bool tty = isatty(fileno(stderr)) != 0;
-  options.on_file_done = [tty](std::size_t done, std::size_t total, const std::vector<ScenarioResult>& rows) {
-    if (!tty) return;
-    const std::string name = rows.empty() ? "" : rows.front().name;
-    std::fprintf(stderr, "\r[%zu/%zu] %-50.50s", done, total, name.c_str());
-    if (done == total) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  };
+  auto progress = std::make_shared<ProgressPrinter>(stderr, isatty(fileno(stderr)) != 0);
+  options.on_progress = [progress](const Progress& p) { progress->update(p); };
   std::vector<ScenarioResult> rows = run_scenarios(files, options);
-  for (const std::string& m : missing) {
-    ScenarioResult r;
-    r.file = m;
-    r.name = std::filesystem::path(m).stem().string();
-    r.error = m + ": no such file or folder";
-    rows.push_back(r);
-  }
-  std::filesystem::create_directories(out_dir);
+  for (ScenarioResult& r : missing_file_rows(missing, files.size(), options)) rows.push_back(std::move(r));
   const std::string json_path = (std::filesystem::path(out_dir) / "results.json").string();
   try {
-    write_results_json(json_path, rows);
+    std::filesystem::create_directories(out_dir);
+    std::optional<ShardInfo> sharded;
+    if (!shard.empty()) sharded = shard_info(files, missing, options);
+    write_results_json(json_path, rows, sharded);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
@@ -70,12 +69,14 @@ void add_run_command(CLI::App& app, int* exit_code) {
   auto jobs = std::make_shared<int>(1);
   auto controllers = std::make_shared<std::vector<std::string>>();
   auto seeds = std::make_shared<int>(1);
+  auto shard = std::make_shared<std::string>();
   cmd->add_option("PATH", *paths, "scenario files, or folders searched for *.yaml")->required();
   cmd->add_option("--out", *out, "output folder (results.json, pictures)")->required();
   cmd->add_option("--jobs,-j", *jobs, "scenario files run in parallel")->check(CLI::Range(1, 256));
   cmd->add_option("--controller", *controllers, "controllers to run each scenario with (default: per mode)");
   cmd->add_option("--seeds", *seeds, "runs per scenario, with seeds seed, seed + 1, ... (default 1)")->check(CLI::Range(1, 1000));
-  cmd->callback([=] { *exit_code = run_suite(*paths, *out, *jobs, *controllers, *seeds); });
+  cmd->add_option("--shard", *shard, "run only part K of N of the (scenario x seed) list, e.g. 2/8 (join the parts with merge)");
+  cmd->callback([=] { *exit_code = run_suite(*paths, *out, *jobs, *controllers, *seeds, *shard); });
 }
 
 }  // namespace walkmate::bench

@@ -12,7 +12,8 @@ void add_validate_command(CLI::App& app, int* exit_code);
 void add_run_command(CLI::App& app, int* exit_code);
 /// The run command's work (also used for the default suite).
 int run_suite(const std::vector<std::string>& paths, const std::string& out_dir, int jobs,
-              const std::vector<std::string>& controllers, int seeds = 1);
+              const std::vector<std::string>& controllers, int seeds = 1, const std::string& shard = "");
 void add_map_from_log_command(CLI::App& app, int* exit_code);
+void add_merge_command(CLI::App& app, int* exit_code);
 
 }  // namespace walkmate::bench

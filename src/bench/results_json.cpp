@@ -2,11 +2,13 @@
 // extensions (controller, expect outcome, seed, picture, what each collision touched, intent
 // direction error, compliance, knee temperature).
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <stdexcept>
 
+#include "bench/results_json_internal.hpp"
+#include "core/atomic_file.hpp"
 #include "walkmate/bench/runner.hpp"
 
 namespace walkmate::bench {
@@ -67,45 +69,121 @@ json row_json(const ScenarioResult& r) {
     j["wall_s"] = num(r.wall_s);
     if (!r.picture.empty()) j["picture"] = r.picture;
   }
+  j["run_index"] = r.run_index;
   return j;
+}
+
+// A string as valid UTF-8; object keys too (nlohmann::json refuses to write anything else).
+void make_valid_utf8(json& j) {
+  if (j.is_string()) {
+    j = valid_utf8(j.get_ref<const std::string&>());
+  } else if (j.is_array()) {
+    for (json& e : j) make_valid_utf8(e);
+  } else if (j.is_object()) {
+    json fixed = json::object();
+    for (auto& [key, value] : j.items()) {
+      make_valid_utf8(value);
+      fixed[valid_utf8(key)] = std::move(value);
+    }
+    j = std::move(fixed);
+  }
+}
+
+// The length of the valid UTF-8 sequence at text[i], 0 when there is none (RFC 3629: no
+// overlong forms, no surrogates, nothing above U+10FFFF).
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    n = 2;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    n = 3;
+    if (b0 == 0xE0) lo = 0xA0;
+    if (b0 == 0xED) hi = 0x9F;
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    n = 4;
+    if (b0 == 0xF0) lo = 0x90;
+    if (b0 == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + n > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return n;
 }
 }  // namespace
 
-std::string results_json_text(const std::vector<ScenarioResult>& rows) {
-  json doc;
-  doc["version"] = 1;
-  doc["tool"] = "walkmate-bench " WALKMATE_BENCH_VERSION;
-  json list = json::array();
-  int errors = 0, ran = 0, succeeded = 0, collisions = 0, missed = 0;
+std::string valid_utf8(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_sequence_length(text, i);
+    if (n == 0) {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned char>(text[i]));
+      out += hex;
+      ++i;
+    } else {
+      out.append(text, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
+json results_summary(const json& rows) {
+  std::size_t errors = 0, ran = 0, succeeded = 0, missed = 0;
+  long long collisions = 0;
   std::set<std::string> files;
-  for (const ScenarioResult& r : rows) {
-    list.push_back(row_json(r));
-    files.insert(r.file);
-    if (r.error) {
+  for (const json& r : rows) {
+    files.insert(r.value("file", ""));
+    if (!r.value("error", json(nullptr)).is_null()) {
       ++errors;
       continue;
     }
     ++ran;
-    if (r.metrics && r.metrics->success) ++succeeded;
-    if (r.metrics) collisions += r.metrics->collisions;
-    if (!r.expect_failures.empty()) ++missed;
+    if (r.value("success", false)) ++succeeded;
+    collisions += r.value("collisions", 0LL);
+    if (!r.value("expect_failures", json::array()).empty()) ++missed;
   }
-  doc["scenarios"] = list;
-  doc["summary"] = {{"scenarios", rows.size()},
-                    {"errors", errors},
-                    {"success_rate", ran > 0 ? static_cast<double>(succeeded) / ran : 0.0},
-                    {"collisions", collisions},
-                    {"files", files.size()},
-                    {"expect_failures", missed},
-                    {"exit_status", exit_status(rows)}};
+  const int exit_status = errors > 0 ? 2 : missed > 0 ? 1 : 0;
+  return {{"scenarios", rows.size()},
+          {"errors", errors},
+          {"success_rate", ran > 0 ? static_cast<double>(succeeded) / static_cast<double>(ran) : 0.0},
+          {"collisions", collisions},
+          {"files", files.size()},
+          {"expect_failures", missed},
+          {"exit_status", exit_status}};
+}
+
+std::string results_document_text(json doc) {
+  make_valid_utf8(doc);
   return doc.dump(2) + "\n";
 }
 
-void write_results_json(const std::string& path, const std::vector<ScenarioResult>& rows) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  f << results_json_text(rows);
-  if (!f) throw std::runtime_error(path + ": write failed");
+std::string results_json_text(const std::vector<ScenarioResult>& rows, const std::optional<ShardInfo>& shard) {
+  json doc;
+  doc["version"] = 1;
+  doc["tool"] = "walkmate-bench " WALKMATE_BENCH_VERSION;
+  if (shard) {
+    doc["shard"] = {{"index", shard->shard.index}, {"count", shard->shard.count}, {"pairs", shard->pairs}, {"key", shard->key}};
+  }
+  json list = json::array();
+  for (const ScenarioResult& r : rows) list.push_back(row_json(r));
+  doc["summary"] = results_summary(list);
+  doc["scenarios"] = std::move(list);
+  return results_document_text(std::move(doc));
+}
+
+void write_results_json(const std::string& path, const std::vector<ScenarioResult>& rows,
+                        const std::optional<ShardInfo>& shard) {
+  core::write_file_atomically(path, results_json_text(rows, shard));
 }
 
 }  // namespace walkmate::bench
