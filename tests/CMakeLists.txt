@@ -63,4 +63,12 @@ if(TARGET walkmate-bench)
   # test_bench also runs the program itself (shards and merge, bad input beside a good file).
   target_compile_definitions(test_bench PRIVATE WALKMATE_BENCH_EXE="$<TARGET_FILE:walkmate-bench>")
   add_dependencies(test_bench walkmate-bench)
+  # scripts/slurm-campaign.sh: its sbatch commands (always), and a small campaign as a real array
+  # job on a one-node Slurm started by the test (skipped, saying why, without slurm-wlm or root).
+  foreach(mode commands real)
+    add_test(NAME bench_slurm_campaign_${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/slurm_campaign_test.sh ${mode} $<TARGET_FILE:walkmate-bench>
+        ${PROJECT_SOURCE_DIR}/scripts/slurm-campaign.sh ${PROJECT_SOURCE_DIR}/maps ${CMAKE_CURRENT_BINARY_DIR}/slurm_${mode})
+    set_tests_properties(bench_slurm_campaign_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240 LABELS bench)
+  endforeach()
 endif()
