@@ -31,7 +31,8 @@ set(WALKMATE_FUZZ_HARNESSES
   "planner_config:control"
   "sensor_layout:perception"
   "pedestrian_tracks:scenario"
-  "control_step:controller,body")
+  "control_step:controller,body"
+  "results_json:bench")
 
 # Defined once the modules exist (src/ is added after this file is included).
 function(walkmate_add_fuzzers)
