@@ -36,6 +36,12 @@ int run_suite(const std::vector<std::string>& paths, const std::string& out_dir,
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }
+  std::error_code out_error;
+  std::filesystem::create_directories(out_dir, out_error);
+  if (out_error) {  // before any run: none of them could be written
+    std::fprintf(stderr, "error: --out %s: cannot create the folder: %s\n", out_dir.c_str(), out_error.message().c_str());
+    return 2;
+  }
   std::vector<std::string> missing;
   const std::vector<std::string> files = find_scenario_files(paths, &missing);
   options.controllers = controllers;

@@ -171,7 +171,8 @@ ScenarioResult run_one(const Scenario& s, const std::string& controller) {
 }
 
 std::vector<ScenarioResult> run_scenarios(const std::vector<std::string>& files, const RunOptions& options) {
-  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+  std::error_code out_error;  // a folder that cannot be made fails each run's pictures, as its row's error
+  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir, out_error);
   std::vector<std::vector<ScenarioResult>> per_file(files.size());
   std::size_t planned = 0;
   for (std::size_t i = 0; i < files.size(); ++i) planned += owned_seeds(i, options).size() * controller_count(options);
