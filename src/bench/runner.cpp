@@ -32,6 +32,17 @@ std::string picture_name(const std::string& scenario_name, const std::string& co
   return n + ".svg";
 }
 
+// What the exception being handled says (inside a catch block).
+std::string current_exception_text(const std::string& file) {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return file + ": failed with an exception that is not a std::exception";
+  }
+}
+
 ScenarioResult error_row(const std::string& file, const std::string& message) {
   ScenarioResult r;
   r.file = file;
@@ -71,10 +82,8 @@ ScenarioResult run_with(const Scenario& s, const sim::Simulation& simulation, co
       if (picture_file) r.picture = *picture_file;
     }
     r.metrics = std::move(m);
-  } catch (const std::exception& e) {
-    r.error = e.what();
   } catch (...) {
-    r.error = s.file + ": the run failed with an exception that is not a std::exception";
+    r.error = current_exception_text(s.file);
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return r;
@@ -129,9 +138,9 @@ void run_file(std::size_t index, const std::string& file, const RunOptions& opti
   try {
     s = load_scenario(file);
     simulation = std::make_unique<sim::Simulation>(s);
-  } catch (const std::exception& e) {
+  } catch (...) {
     // One error row per file, as in a single run: the shard that owns its first seed writes it.
-    ScenarioResult r = error_row(file, e.what());
+    ScenarioResult r = error_row(file, current_exception_text(file));
     r.run_index = first_pair;
     finished(std::move(r), owned.size() * controller_count(options), owned.front() == 0);
     return;
@@ -162,8 +171,8 @@ ScenarioResult run_one(const Scenario& s, const std::string& controller) {
   try {
     const sim::Simulation simulation(s);
     return run_with(s, simulation, controller, "", nullptr);
-  } catch (const std::exception& e) {
-    ScenarioResult r = error_row(s.file, e.what());
+  } catch (...) {
+    ScenarioResult r = error_row(s.file, current_exception_text(s.file));
     r.name = s.name;
     r.controller = controller;
     return r;
@@ -192,13 +201,7 @@ std::vector<ScenarioResult> run_scenarios(const std::vector<std::string>& files,
       try {
         run_file(i, files[i], options, finished);
       } catch (...) {  // never let one file take the run down (its rows so far are kept)
-        ScenarioResult r = error_row(files[i], files[i] + ": the run failed with an unexpected exception");
-        try {
-          throw;
-        } catch (const std::exception& e) {
-          r.error = e.what();
-        } catch (...) {
-        }
+        ScenarioResult r = error_row(files[i], current_exception_text(files[i]));
         r.run_index = i * static_cast<std::size_t>(seed_count(options));
         const std::lock_guard<std::mutex> lock(mutex);
         per_file[i].push_back(std::move(r));
@@ -212,6 +215,8 @@ std::vector<ScenarioResult> run_scenarios(const std::vector<std::string>& files,
   for (std::thread& t : pool) t.join();
   std::vector<ScenarioResult> rows;
   for (auto& v : per_file) {
+    // Run order (as merge orders shards), also when a file's rows ended in an error row.
+    std::stable_sort(v.begin(), v.end(), [](const ScenarioResult& a, const ScenarioResult& b) { return a.run_index < b.run_index; });
     for (auto& r : v) rows.push_back(std::move(r));
   }
   return rows;
