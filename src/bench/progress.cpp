@@ -32,7 +32,8 @@ std::string format_progress(const Progress& p) {
   std::string line = head;
   const double rate = p.elapsed_s > 0.0 ? static_cast<double>(p.done) / p.elapsed_s : 0.0;
   char speed[48];
-  std::snprintf(speed, sizeof speed, "  %.1f runs/s", rate);
+  // Two significant digits or more: slow campaigns (0.14 runs/s) still show a rate.
+  std::snprintf(speed, sizeof speed, "  %.*f runs/s", rate >= 10.0 ? 0 : rate >= 1.0 ? 1 : 2, rate);
   line += speed;
   if (p.done >= p.total)
     line += "  done in " + duration_text(p.elapsed_s);

@@ -100,9 +100,13 @@ int merge_results(const std::vector<std::string>& shard_dirs, const std::string&
 
   // Rows in run order; within one pair the shard's own order (the controllers') is kept.
   std::vector<std::pair<std::size_t, json>> rows;
+  const std::size_t pairs = first.doc["shard"]["pairs"].get<std::size_t>();
   for (const auto& [index, s] : by_index) {
     for (const json& row : s->doc["scenarios"]) {
       const std::size_t u = row["run_index"].get<std::size_t>();
+      if (u >= pairs)
+        throw InputError(s->path, "scenarios[].run_index", std::to_string(u),
+                         "beyond the run's " + std::to_string(pairs) + " (scenario x seed) pairs");
       if (!in_shard(u, Shard{index, first.count}))
         throw InputError(s->path, "scenarios[].run_index", std::to_string(u),
                          "does not belong to shard " + std::to_string(index) + "/" + std::to_string(first.count));

@@ -196,16 +196,19 @@ TEST(BenchProgress, LineShowsCountsRateEtaAndOutcomes) {
   p.errors = 1;
   p.elapsed_s = 40.0;  // 3 runs/s: 1880 left take 626.7 s
   EXPECT_EQ(format_progress(p), "[ 120/2000]   6 %  3.0 runs/s  ETA 10m27s  110 ok  3 collided  1 error");
+  p.done = 500;
+  p.elapsed_s = 20.0;  // 25 runs/s: 1500 left take a minute
+  EXPECT_EQ(format_progress(p), "[ 500/2000]  25 %  25 runs/s  ETA 1m00s  110 ok  3 collided  1 error");
   p.errors = 0;
   p.done = 0;
   p.successes = p.with_collisions = 0;
   p.elapsed_s = 0.0;
-  EXPECT_EQ(format_progress(p), "[   0/2000]   0 %  0.0 runs/s  ETA --  0 ok  0 collided");
+  EXPECT_EQ(format_progress(p), "[   0/2000]   0 %  0.00 runs/s  ETA --  0 ok  0 collided");
   p.done = p.total = 8;
   p.successes = 7;
   p.errors = 2;
   p.elapsed_s = 4000.0;
-  EXPECT_EQ(format_progress(p), "[8/8] 100 %  0.0 runs/s  done in 1h06m40s  7 ok  0 collided  2 errors");
+  EXPECT_EQ(format_progress(p), "[8/8] 100 %  0.00 runs/s  done in 1h06m40s  7 ok  0 collided  2 errors");
 }
 
 TEST(BenchProgress, LogGetsALineEveryIntervalTerminalOneUpdatingLine) {
