@@ -16,7 +16,7 @@
 # commands instead of submitting them.
 set -euo pipefail
 
-usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0; }
 die() { echo "slurm-campaign: $*" >&2; exit 2; }
 
 out="" shards="" maps=() count="" seed=1 scenarios="" seeds=1 controllers=() per_task=1 bench="" extra=() wait=0 dry=0
