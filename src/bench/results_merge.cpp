@@ -96,7 +96,9 @@ int merge_results(const std::vector<std::string>& shard_dirs, const std::string&
     if (!by_index.count(k)) absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.count);
   }
   if (!absent.empty())
-    throw InputError(out_dir, "DIR", absent, "missing shard(s): the merge needs all " + std::to_string(first.count));
+    throw InputError(first.path, "shard", absent,
+                     "missing shard(s) among the folders given: the merge needs all " + std::to_string(first.count) +
+                         " parts of this run");
 
   // Rows in run order; within one pair the shard's own order (the controllers') is kept.
   std::vector<std::pair<std::size_t, json>> rows;
