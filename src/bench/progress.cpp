@@ -50,6 +50,7 @@ ProgressPrinter::ProgressPrinter(std::FILE* out, bool terminal, double interval_
     : out_(out), terminal_(terminal), interval_s_(interval_s) {}
 
 void ProgressPrinter::update(const Progress& p) {
+  if (p.total == 0) return;  // nothing to run (the summary says so)
   const bool last = p.done >= p.total;
   const double gap = terminal_ ? 0.1 : interval_s_;
   if (!last && last_print_s_ >= 0.0 && p.elapsed_s - last_print_s_ < gap) return;

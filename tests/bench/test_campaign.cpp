@@ -233,6 +233,10 @@ TEST(BenchProgress, LogGetsALineEveryIntervalTerminalOneUpdatingLine) {
   EXPECT_EQ(log.find('\r'), std::string::npos);
   EXPECT_NE(log.find("[ 25/100]"), std::string::npos) << log;
   EXPECT_NE(log.find("[100/100] 100 %"), std::string::npos) << log;
+  std::FILE* nothing = std::tmpfile();
+  ProgressPrinter(nothing, true).update(Progress{});
+  EXPECT_EQ(std::ftell(nothing), 0L) << "no line for a run with nothing to do";
+  std::fclose(nothing);
   const std::string tty = printed(true);
   EXPECT_EQ(std::count(tty.begin(), tty.end(), '\n'), 1) << "one line, rewritten";
   EXPECT_GE(std::count(tty.begin(), tty.end(), '\r'), 50);
