@@ -16,6 +16,12 @@ if(WALKMATE_BUILD_TESTS)
     -DSUITE=${PROJECT_SOURCE_DIR}/maps/scenarios -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_exit_codes
     -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_exit_codes.cmake)
   set_tests_properties(bench_cli_exit_codes PROPERTIES TIMEOUT 300 LABELS bench)
+  # The HTML report in a real headless browser (Debian's chromium, from scripts/install-deps.sh).
+  find_program(WALKMATE_CHROMIUM NAMES chromium chromium-browser google-chrome)
+  add_test(NAME bench_report_in_browser COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:walkmate-bench>
+    -DCHROME=${WALKMATE_CHROMIUM} -DSUITE=${PROJECT_SOURCE_DIR}/maps/scenarios
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/report_in_browser -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/report_in_browser.cmake)
+  set_tests_properties(bench_report_in_browser PROPERTIES TIMEOUT 600 LABELS bench)
 endif()
 
 # walkmate_add_micro_benchmark(<name> MODULES <module>... SOURCES <files>)

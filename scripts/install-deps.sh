@@ -11,6 +11,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # sanitizer and libFuzzer builds (reliability checks)
+  chromium                      # the HTML report's test in a headless browser
 )
 
 missing=()

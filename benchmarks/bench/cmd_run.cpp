@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "walkmate/bench/html_report.hpp"
 #include "walkmate/bench/runner.hpp"
 #include "walkmate/scenario/scenario.hpp"
 
@@ -60,6 +61,11 @@ int run_suite(const std::vector<std::string>& paths, const std::string& out_dir,
   std::printf("%s", summary_table(rows).c_str());
   if (files.empty() && missing.empty()) std::printf("warning: no *.yaml scenario files found\n");
   std::printf("results: %s\n", json_path.c_str());
+  try {  // the report a person opens, from the rows just written (a failure costs no results)
+    std::printf("report: %s\n", write_html_report(out_dir).c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: report: %s\n", e.what());
+  }
   return exit_status(rows);
 }
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "walkmate/bench/cycles_csv.hpp"
 #include "walkmate/bench/svg.hpp"
 #include "walkmate/core/error.hpp"
 #include "walkmate/session/recording_controller.hpp"
@@ -67,6 +68,7 @@ ScenarioResult run_with(const Scenario& s, const sim::Simulation& simulation, co
       const std::string stem = picture_path.substr(0, picture_path.size() - 4);
       recorder.write_json(stem + ".session.json");
       recorder.write_svg(stem + ".session.svg", s.name + " (" + controller_name + ")");
+      write_cycles_csv(stem + ".cycles.csv", log);  // the report's plots and a spreadsheet's input
       if (picture_file) r.picture = *picture_file;
     }
     r.metrics = std::move(m);
