@@ -78,4 +78,18 @@ math(EXPR ran "${rows} - 1")
 if(NOT n_plots EQUAL ran)
   message(FATAL_ERROR "index.html has ${n_plots} plot panels for ${ran} runs that ran")
 endif()
-message(STATUS "index.html: ${rows} rows shown, no errors, sort self-test ok, ${n_plots} runs plotted")
+# A picture of the page for a person to look at (the test only checks one was taken).
+execute_process(
+  COMMAND "${CHROME}" --headless --no-sandbox --disable-gpu --disable-background-networking
+    --disable-component-update --disable-sync --no-first-run --user-data-dir=${WORK}/chrome-profile
+    --hide-scrollbars --window-size=1400,2000 --screenshot=${WORK}/index.png "file://${WORK}/out/index.html"
+  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET TIMEOUT 180)
+set(png_bytes 0)
+if(EXISTS "${WORK}/index.png")
+  file(SIZE "${WORK}/index.png" png_bytes)
+endif()
+if(NOT rc EQUAL 0 OR png_bytes LESS 10000)
+  message(FATAL_ERROR "chromium --screenshot of index.html: exit ${rc}, ${png_bytes} bytes")
+endif()
+message(STATUS "index.html: ${rows} rows shown, no errors, sort self-test ok, ${n_plots} runs plotted; "
+  "screenshot ${WORK}/index.png")

@@ -131,7 +131,7 @@ void totals_html(std::string& out, const std::vector<ReportRow>& rows) {
   out += "<div class='totals'>";
   box(std::to_string(all.runs), "runs of " + std::to_string(files.size()) + " scenario files", "");
   box(percent(all.success_rate()), std::to_string(all.successes) + " successes", all.successes == all.runs ? "good" : "");
-  box(std::to_string(all.runs_with_collision), "runs with a collision (" + std::to_string(all.collisions) + " episodes)",
+  box(std::to_string(all.runs_with_collision), "runs with a collision (" + std::to_string(all.collisions) + " contact episode(s))",
       all.runs_with_collision > 0 ? "bad" : "good");
   box(std::to_string(all.expect_missed), "missed their expect", all.expect_missed > 0 ? "bad" : "good");
   box(std::to_string(all.errors), "could not run", all.errors > 0 ? "bad" : "good");

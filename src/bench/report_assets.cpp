@@ -15,14 +15,14 @@ td.n,th.n{text-align:right;font-variant-numeric:tabular-nums}
 table.sortable th{cursor:pointer;user-select:none;background:#f3f5f8;position:sticky;top:0}
 table.sortable th[aria-sort=ascending]::after{content:" \25B2"}table.sortable th[aria-sort=descending]::after{content:" \25BC"}
 tr.failed td{background:#fff1f0}td.no{color:#c00000;font-weight:600}td.yes{color:#1a7f37}
-.rates{display:flex;flex-wrap:wrap;gap:8px 28px}.rates table{margin:0}
+.rates{display:grid;grid-template-columns:repeat(auto-fill,minmax(500px,1fr));gap:8px 28px}.rates table{margin:0}
 .bar{display:inline-block;height:9px;background:#1a9850;vertical-align:middle;margin-left:6px}.bar.c{background:#d73027}
 .wrap{overflow-x:auto}#runs-controls{margin:6px 0}#runs-controls input[type=search]{width:280px;padding:3px 6px}
 section.run{border:1px solid #ddd;border-radius:8px;padding:10px 12px;margin:14px 0}
 section.run.failed{border-color:#e8a0a0}.run-body{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}
 .run-body img{max-width:460px;max-height:420px;border:1px solid #eee}
 table.facts th{background:none;font-weight:500;color:#555}
-svg.plots text{font-size:11px;font-family:sans-serif;fill:#333}svg.plots text.ay{text-anchor:end}svg.plots text.ax{text-anchor:middle}
+svg.plots text{font-size:11px;font-family:sans-serif;fill:#333}svg.plots text.ay{text-anchor:end}svg.plots text.ax{text-anchor:middle}svg.plots text.axl{text-anchor:end}
 svg.plots text.pl{font-weight:600}
 )css";
 }

@@ -99,7 +99,7 @@ std::string cycle_plots_svg(const CycleSeries& s, bool follow, std::size_t max_b
   for (double t = std::ceil(t0 / step) * step; t <= t1 + 1e-9; t += step) {
     out += "<text x='" + fmt("%.1f", px(t)) + "' y='" + fmt("%.0f", axis_y + 12.0) + "' class='ax'>" + fmt("%g", t) + "</text>";
   }
-  out += "<text x='" + fmt("%.0f", kLeft + plot_w) + "' y='" + fmt("%.0f", axis_y + 24.0) + "' class='ax' text-anchor='end'>time (s)</text>";
+  out += "<text x='" + fmt("%.0f", kLeft + plot_w) + "' y='" + fmt("%.0f", axis_y + 24.0) + "' class='axl'>time (s)</text>";
   return out + "</svg>";
 }
 
