@@ -231,6 +231,7 @@ void run_section_html(std::string& out, std::size_t index, const ReportRow& r, c
   out += std::string(r.success ? "Succeeded" : "<b>Did not succeed</b>") + ", " + std::to_string(r.collisions) +
          " collision episode(s), min clearance " + fixed(r.min_clearance_m, 2) + " m, " + fixed(r.time_s, 1) + " s, " +
          fixed(r.path_length_m, 1) + " m driven, agreement " + fixed(r.agreement, 2) + ".";
+  if (std::isfinite(r.in_band_fraction)) out += " In the follow band " + percent(r.in_band_fraction) + " of the time.";
   if (r.failed()) out += " <b>" + escape(why_failed(r)) + "</b>";
   out += "</p>\n<div class='run-body'>\n";
   if (!f.picture.empty()) {
@@ -249,7 +250,11 @@ void run_section_html(std::string& out, std::size_t index, const ReportRow& r, c
     out += "<p class='note'>no per-cycle data (" + escape(stem_of(r.picture)) + ".cycles.csv)</p>\n";
   } else {
     try {
-      out += report::cycle_plots_svg(read_cycles_csv((dir / f.cycles).string()), r.mode == "follow") + "\n";
+      report::PlotOptions plot;
+      plot.follow = r.mode == "follow";
+      plot.band_min_m = r.band_min_m;
+      plot.band_max_m = r.band_max_m;
+      out += report::cycle_plots_svg(read_cycles_csv((dir / f.cycles).string()), plot) + "\n";
     } catch (const std::exception& e) {
       out += "<p class='note'>per-cycle data unreadable: " + escape(e.what()) + "</p>\n";
     }

@@ -53,13 +53,13 @@ constexpr double kWidth = 760.0, kLeft = 58.0, kRight = 12.0, kPanelH = 78.0, kG
 
 }  // namespace
 
-std::string cycle_plots_svg(const CycleSeries& s, bool follow, std::size_t max_buckets) {
+std::string cycle_plots_svg(const CycleSeries& s, const PlotOptions& options) {
   if (s.t_s.empty()) return "<p class='note'>no cycles recorded</p>";
   std::vector<Panel> panels = {{"speed (m/s)", &s.speed_mps, 0.0, "#3060ff"},
                                {"R_c", &s.compliance, 1.0, "#1a9850"},
                                {"push force (N)", &s.push_n, 0.0, "#a040c0"},
                                {"clearance (m)", &s.clearance_m, 0.0, "#d95f02"}};
-  if (follow) panels.push_back({"person distance (m)", &s.person_distance_m, 0.0, "#666666"});
+  if (options.follow) panels.push_back({"person distance (m)", &s.person_distance_m, 0.0, "#666666"});
   const double t0 = s.t_s.front(), t1 = std::max(s.t_s.back(), t0 + 1e-3);
   const double plot_w = kWidth - kLeft - kRight;
   const double axis_y = kTop + static_cast<double>(panels.size()) * (kPanelH + kGap) - kGap + 14.0;
@@ -81,7 +81,8 @@ std::string cycle_plots_svg(const CycleSeries& s, bool follow, std::size_t max_b
     const std::vector<double>& v = *panel.values;
     const double top = kTop + static_cast<double>(p) * (kPanelH + kGap) + 14.0;
     const double data_max = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-    const double y_max = panel.y_max > 0.0 ? panel.y_max : nice_ceiling(data_max);
+    const bool band = panel.values == &s.person_distance_m && options.band_max_m > options.band_min_m;
+    const double y_max = panel.y_max > 0.0 ? panel.y_max : nice_ceiling(band ? std::max(data_max, options.band_max_m) : data_max);
     auto py = [&](double y) { return top + kPanelH - std::clamp(y / y_max, 0.0, 1.0) * kPanelH; };
     out += "<text x='" + fmt("%.0f", kLeft) + "' y='" + fmt("%.0f", top - 4.0) + "' class='pl'>" + panel.label + "</text>";
     out += "<rect x='" + fmt("%.0f", kLeft) + "' y='" + fmt("%.1f", top) + "' width='" + fmt("%.0f", plot_w) +
@@ -90,8 +91,13 @@ std::string cycle_plots_svg(const CycleSeries& s, bool follow, std::size_t max_b
            "' y2='" + fmt("%.1f", py(y_max / 2)) + "' stroke='#e4e4e4'/>";
     out += "<text x='" + fmt("%.0f", kLeft - 4.0) + "' y='" + fmt("%.1f", top + 4.0) + "' class='ay'>" + fmt("%g", y_max) + "</text>";
     out += "<text x='" + fmt("%.0f", kLeft - 4.0) + "' y='" + fmt("%.1f", top + kPanelH + 3.0) + "' class='ay'>0</text>";
+    if (band) {
+      out += "<rect x='" + fmt("%.0f", kLeft) + "' y='" + fmt("%.1f", py(options.band_max_m)) + "' width='" +
+             fmt("%.0f", plot_w) + "' height='" + fmt("%.1f", py(options.band_min_m) - py(options.band_max_m)) +
+             "' fill='#1a9850' fill-opacity='0.12'><title>follow band</title></rect>";
+    }
     out += "<polyline fill='none' stroke='" + std::string(panel.colour) + "' stroke-width='1.3' points='";
-    for (std::size_t i : envelope(v, max_buckets)) out += fmt("%.1f,", px(s.t_s[i])) + fmt("%.1f ", py(v[i]));
+    for (std::size_t i : envelope(v, options.max_buckets)) out += fmt("%.1f,", px(s.t_s[i])) + fmt("%.1f ", py(v[i]));
     out += "'/>";
   }
   // The shared time axis under the last panel.

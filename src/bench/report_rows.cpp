@@ -113,7 +113,16 @@ std::vector<ReportRow> report_rows_from_json(const std::string& json_text, const
     r.max_speed_mps = number_of(j, "max_speed_mps");
     r.wall_s = number_of(j, "wall_s");
     r.sim_speed = number_of(j, "sim_speed");
-    r.in_band_fraction = j.contains("follow") && j["follow"].is_object() ? number_of(j["follow"], "in_band_fraction") : kNaN;
+    r.in_band_fraction = kNaN;
+    if (j.contains("follow") && j["follow"].is_object()) {
+      const json& f = j["follow"];
+      r.in_band_fraction = number_of(f, "in_band_fraction");
+      if (f.contains("band_m") && f["band_m"].is_array() && f["band_m"].size() == 2 && f["band_m"][0].is_number() &&
+          f["band_m"][1].is_number()) {
+        r.band_min_m = f["band_m"][0].get<double>();
+        r.band_max_m = f["band_m"][1].get<double>();
+      }
+    }
     if (r.map.empty() || r.contact.empty() || r.kind.empty() || r.mode.empty() || r.profile.empty()) {
       const std::optional<ScenarioFacts>& f = facts.get(r.file);
       auto fill = [&](std::string& field, const std::string ScenarioFacts::*fact) {

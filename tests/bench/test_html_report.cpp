@@ -123,7 +123,8 @@ TEST(HtmlReport, RowsKeepTheCampaignFieldsTheyCarry) {
   const std::string text = R"({"scenarios": [
     {"name": "a", "file": "nowhere/a.yaml", "mode": "assisted", "profile": "tremor", "controller": "shared",
      "map": "house", "contact": "front_shoulders", "kind": "obstacle", "success": true, "collisions": 0,
-     "min_clearance_m": 0.21, "time_s": 40.5, "seed": 7, "expect_met": true, "picture": "a.svg", "sim_speed": 120.0}]})";
+     "min_clearance_m": 0.21, "time_s": 40.5, "seed": 7, "expect_met": true, "picture": "a.svg", "sim_speed": 120.0,
+     "follow": {"in_band_fraction": 0.9, "band_m": [0.7, 1.5]}}]})";
   const std::vector<ReportRow> rows = report_rows_from_json(text, "results.json");
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].map, "house");
@@ -133,6 +134,9 @@ TEST(HtmlReport, RowsKeepTheCampaignFieldsTheyCarry) {
   EXPECT_EQ(rows[0].seed, 7u);
   EXPECT_DOUBLE_EQ(rows[0].min_clearance_m, 0.21);
   EXPECT_DOUBLE_EQ(rows[0].sim_speed, 120.0);
+  EXPECT_DOUBLE_EQ(rows[0].in_band_fraction, 0.9);
+  EXPECT_DOUBLE_EQ(rows[0].band_min_m, 0.7);
+  EXPECT_DOUBLE_EQ(rows[0].band_max_m, 1.5);
   EXPECT_TRUE(std::isnan(rows[0].agreement));  // absent: NaN, shown as a dash
   EXPECT_FALSE(rows[0].failed());
 }
@@ -259,10 +263,17 @@ TEST(HtmlReport, PlotsKeepASpikeAndStayBounded) {
     s.person_distance_m.push_back(0.0);
     s.contact.push_back(i >= 500 && i < 600);
   }
-  const std::string svg = report::cycle_plots_svg(s, false, 200);
+  report::PlotOptions options;
+  options.max_buckets = 200;
+  const std::string svg = report::cycle_plots_svg(s, options);
   EXPECT_EQ(count_of(svg, "<polyline"), 4u);
   EXPECT_EQ(count_of(svg, "<title>contact</title>"), 1u);
   EXPECT_NE(svg.find(">50</text>"), std::string::npos);  // the push axis ends above the spike
   EXPECT_LT(svg.size(), 40000u);                          // 20000 cycles, a bounded picture
-  EXPECT_EQ(count_of(report::cycle_plots_svg(s, true, 200), "<polyline"), 5u);
+  options.follow = true;
+  options.band_min_m = 0.7;
+  options.band_max_m = 1.5;
+  const std::string follow = report::cycle_plots_svg(s, options);
+  EXPECT_EQ(count_of(follow, "<polyline"), 5u);
+  EXPECT_EQ(count_of(follow, "<title>follow band</title>"), 1u);
 }
