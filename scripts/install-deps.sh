@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # sanitizer and libFuzzer builds (reliability checks)
   slurm-wlm munge               # the Slurm campaign test (a one-node cluster on localhost)
+  chromium                      # the HTML report's test in a headless browser
 )
 
 missing=()
