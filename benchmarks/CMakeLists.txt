@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(benchmark REQUIRED)
 
-# walkmate-bench: the corridor benchmark CLI (spec/scenarios.md). One file per subcommand in
+# walkmate-bench: the corridor benchmark CLI (docs/scenarios.md). One file per subcommand in
 # bench/ (cmd_<name>.cpp registers itself in main.cpp); the logic lives in the library.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(walkmate-bench ${bench_sources})

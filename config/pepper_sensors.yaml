@@ -2,7 +2,7 @@
 # Must stay equal to walkmate::pepper_sensor_layout() (tests/perception checks this).
 # Frames: poses are base_T_sensor in base_footprint (on the floor under the knee axis, REP-103:
 # x forward, y left, yaw counter-clockwise); heights above the floor; metres, radians, Hz.
-# Sources: /work/shared/pepper-platform.md (sections cited per entry).
+# Sources: docs/pepper-platform.md (sections cited per entry).
 
 # The height band that matters for the base: floor to just above the shell (0.385 m, section 1.2).
 band: {min_z: 0.0, max_z: 0.4}

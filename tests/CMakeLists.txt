@@ -61,3 +61,8 @@ if(TARGET walkmate-bench)
   set_tests_properties(bench_validate_reports_every_broken_file PROPERTIES
     PASS_REGULAR_EXPRESSION "11 scenario file\\(s\\) checked, 11 with errors")
 endif()
+
+# The repository stands on its own: no tracked file refers to a file outside it.
+add_test(NAME repository_no_outside_references
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/no_outside_references.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repository_no_outside_references PROPERTIES SKIP_RETURN_CODE 77 LABELS repository)

@@ -1,4 +1,4 @@
-// walkmate-bench: the corridor benchmark CLI (see spec/scenarios.md and the README).
+// walkmate-bench: the corridor benchmark CLI (see docs/scenarios.md and the README).
 #include <cstdio>
 #include <algorithm>
 #include <exception>

@@ -1,4 +1,4 @@
-// Perception timing goals (DESIGN.md; issue 3): one full Pepper sensor frame inserted into the
+// Perception timing goals (docs/ARCHITECTURE.md; issue 3): one full Pepper sensor frame inserted into the
 // live map <= 300 us median, one 720-beam scan <= 1 ms; the FR079 log replayed (scans per
 // second); the live map's memory after a simulated 30-minute session (counter memory_MB).
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// results.json (spec/scenarios.md "Results"): every field the spec lists, with its meaning, plus
+// results.json (docs/scenarios.md "Results"): every field the spec lists, with its meaning, plus
 // extensions (controller, expect outcome, seed, picture, what each collision touched, intent
 // direction error, compliance, knee temperature).
 #include <cmath>

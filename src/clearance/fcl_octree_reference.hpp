@@ -21,7 +21,7 @@ struct OctreeBuildOptions {
   bool unknown_is_obstacle = true;
   /// Insert with OctoMap's lazy evaluation (inner nodes not updated while inserting).
   bool lazy = true;
-  /// Call updateInnerOccupancy() after a lazy insertion. false reproduces the DESIGN.md pitfall:
+  /// Call updateInnerOccupancy() after a lazy insertion. false reproduces the docs/ARCHITECTURE.md pitfall:
   /// stale inner nodes (log-odds 0) that FCL reads as free, hiding every obstacle.
   bool update_inner = true;
   /// Voxel columns span [z_min - pad, z_max + pad] so the vertical penetration depth is never

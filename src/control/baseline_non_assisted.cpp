@@ -1,4 +1,4 @@
-// The non-assisted baseline (method.md section 3): the robot complies with the push and nothing
+// The non-assisted baseline (docs/method.md section 3): the robot complies with the push and nothing
 // else. Also the intent-to-command path the reactive baseline scales.
 #include "walkmate/control/baseline_controllers.hpp"
 

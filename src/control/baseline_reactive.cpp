@@ -1,4 +1,4 @@
-// The reactive baseline: the non-assisted command scaled by R_c(d) (method.md section 2, eq. 5)
+// The reactive baseline: the non-assisted command scaled by R_c(d) (docs/method.md section 2, eq. 5)
 // with d the robot's own clearance estimate. It slows everything near anything, including
 // motion away from the obstacle: the blend is expected to do better.
 #include "walkmate/control/baseline_controllers.hpp"

@@ -9,21 +9,21 @@ namespace walkmate {
 
 SensorLayout pepper_sensor_layout() {
   SensorLayout l;
-  // Horizontal "surrounding" lasers, projected frames of the URDF (pepper-platform.md 3.2): the
+  // Horizontal "surrounding" lasers, projected frames of the URDF (docs/pepper-platform.md 3.2): the
   // emitters D/E/F are 0.034 m above the floor; NAOqi reports 15 segments per laser over 60 deg.
   const double side_yaw = 1.75728;  // +-100.7 deg
   l.lasers.push_back({"laser_front", Pose2{0.0562, 0.0, 0.0}, 0.034, 15, 60.0 * kPi / 180.0, 0.1, 3.0, 6.66, 0.02});
   l.lasers.push_back({"laser_left", Pose2{-0.018, 0.0899, side_yaw}, 0.034, 15, 60.0 * kPi / 180.0, 0.1, 3.0, 6.66, 0.02});
   l.lasers.push_back({"laser_right", Pose2{-0.018, -0.0899, -side_yaw}, 0.034, 15, 60.0 * kPi / 180.0, 0.1, 3.0, 6.66, 0.02});
-  // Sonars (pepper-platform.md 4.1): front 0.232 m, back 0.281 m above the floor, 60 deg cone,
+  // Sonars (docs/pepper-platform.md 4.1): front 0.232 m, back 0.281 m above the floor, 60 deg cone,
   // operational range 0.15-2.5 m. The refresh rate is unconfirmed; 10 Hz as naoqi_driver polls.
   l.sonars.push_back({"sonar_front", Pose2{0.0699, 0.0, 0.0}, 0.232, 60.0 * kPi / 180.0, 0.15, 2.5, 10.0, 0.03});
   l.sonars.push_back({"sonar_back", Pose2{-0.0718, 0.0, kPi}, 0.281, 60.0 * kPi / 180.0, 0.15, 2.5, 10.0, 0.03});
-  // Infrared spots: placement and range are UNCONFIRMED (pepper-platform.md 4.2). Assumed at the
+  // Infrared spots: placement and range are UNCONFIRMED (docs/pepper-platform.md 4.2). Assumed at the
   // front corners of the shell, looking forward-outward, 0.5 m range.
   l.infrared.push_back({"infrared_left", Pose2{0.12, 0.10, 0.35}, 0.10, 0.5});
   l.infrared.push_back({"infrared_right", Pose2{0.12, -0.10, -0.35}, 0.10, 0.5});
-  // Bumpers (pepper-platform.md 4.3): URDF frames at the base corners, 0.07 m above the floor.
+  // Bumpers (docs/pepper-platform.md 4.3): URDF frames at the base corners, 0.07 m above the floor.
   l.bumpers.push_back({"bumper_front_left", Pose2{0.129, 0.227, 0.48886}, 0.07});
   l.bumpers.push_back({"bumper_front_right", Pose2{0.129, -0.227, -0.48886}, 0.07});
   l.bumpers.push_back({"bumper_back", Pose2{-0.251, 0.0, kPi}, 0.07});

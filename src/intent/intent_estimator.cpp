@@ -19,7 +19,7 @@ constexpr std::size_t kHipPitch = static_cast<std::size_t>(JointId::hip_pitch);
 constexpr std::size_t kHipRoll = static_cast<std::size_t>(JointId::hip_roll);
 constexpr std::size_t kHeadYaw = static_cast<std::size_t>(JointId::head_yaw);
 
-// Axis positions at zero pose (pepper-platform.md 1.3), for the levers.
+// Axis positions at zero pose (docs/pepper-platform.md 1.3), for the levers.
 constexpr std::array<double, kN> kAxisZ = {{0.334, 0.602, 0.681, 0.990, 0.990}};
 constexpr double kHeadAxisX = -0.038;
 

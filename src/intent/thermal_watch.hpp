@@ -1,5 +1,5 @@
 #pragma once
-// Watches the leg joints' temperature and the knee's load (method.md finding 6) so the robot
+// Watches the leg joints' temperature and the knee's load (docs/method.md finding 6) so the robot
 // reacts before Pepper's own protection (temperature status 2: body safe resting) cuts in:
 // warn, lower a speed factor, ask for less load. Inputs are only the joint signals.
 #include "walkmate/core/sensor_data.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The therapist's supervision through the head touch sensors and the bumpers (method.md
+// The therapist's supervision through the head touch sensors and the bumpers (docs/method.md
 // section 3): a deliberate gesture toggles the lock (front + rear held together >= lock_hold),
 // a bumper press latches a stop, and a distinct gesture (three short taps on the middle sensor
 // within triple_tap_window, front and rear untouched) resets the latch. A brush across the head

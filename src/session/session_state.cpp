@@ -220,7 +220,7 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
     }
   };
   if (in.joints.received()) {
-    // The leg joints carry the person's weight (method.md finding 6): the hottest of them.
+    // The leg joints carry the person's weight (docs/method.md finding 6): the hottest of them.
     heat(in.joints.value[JointId::knee_pitch].temperature);
     heat(in.joints.value[JointId::hip_pitch].temperature);
     heat(in.joints.value[JointId::hip_roll].temperature);

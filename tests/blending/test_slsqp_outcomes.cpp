@@ -1,5 +1,5 @@
 // What NLopt's SLSQP returns on the blend problem, and how often its "success" is infeasible:
-// the evidence for checking every answer (DESIGN.md) and for the exact solver as the default.
+// the evidence for checking every answer (docs/ARCHITECTURE.md) and for the exact solver as the default.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 // The analytic exact queries against raw FCL (fcl::Convex prism vs fcl::OcTree), and the FCL
-// pitfalls of DESIGN.md, each reproduced on raw FCL and shown handled by the reference wrapper.
+// pitfalls of docs/ARCHITECTURE.md, each reproduced on raw FCL and shown handled by the reference wrapper.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-// Pepper's footprint polygon against pepper-platform.md 1.2, and the configuration checks.
+// Pepper's footprint polygon against docs/pepper-platform.md 1.2, and the configuration checks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,7 +41,7 @@ TEST(Footprint, DefaultMatchesThePepperShell) {
   EXPECT_GE(fp.size(), 8);
   EXPECT_LE(fp.size(), 12);
   EXPECT_NEAR(fp.circumscribed_radius(), 0.2572, 1e-3);
-  // The wheels (pepper-platform.md 1.2) are inside the shell.
+  // The wheels (docs/pepper-platform.md 1.2) are inside the shell.
   EXPECT_TRUE(fp.contains({0.09, 0.155}));
   EXPECT_TRUE(fp.contains({0.09, -0.155}));
   EXPECT_TRUE(fp.contains({-0.17, 0.0}));

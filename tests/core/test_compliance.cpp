@@ -1,4 +1,4 @@
-// The compliance law of the study (method.md eq. 4 and 5).
+// The compliance law of the study (docs/method.md eq. 4 and 5).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -105,7 +105,7 @@ inline SensorLayout ring_layout(int beams, double range_max = 10.0) {
   return l;
 }
 
-/// A base that follows the commanded twist within the trial's acceleration limits (method.md
+/// A base that follows the commanded twist within the trial's acceleration limits (docs/method.md
 /// section 4: 0.3 m/s^2; ALMotion's 0.75 rad/s^2), integrated exactly per step.
 struct Base {
   Pose2 pose;

@@ -7,7 +7,7 @@ namespace walkmate {
 TEST(PlanningConfig, DefaultsAreValidAndMatchPepper) {
   const PlanningConfig c;
   EXPECT_EQ(check(c), "");
-  // Pepper's shell: corners at about 0.26 m, flat front at 0.18 m (pepper-platform.md 1.2).
+  // Pepper's shell: corners at about 0.26 m, flat front at 0.18 m (docs/pepper-platform.md 1.2).
   EXPECT_NEAR(circumscribed_radius(c.footprint), 0.257, 0.01);
   EXPECT_GT(inscribed_radius(c.footprint), 0.15);
   EXPECT_LT(inscribed_radius(c.footprint), 0.19);

@@ -1,4 +1,4 @@
-// The scenario contract (spec/scenarios.md v1): every field read as specified, every broken
+// The scenario contract (docs/scenarios.md v1): every field read as specified, every broken
 // file reported with its file, key and reason.
 #include <gtest/gtest.h>
 

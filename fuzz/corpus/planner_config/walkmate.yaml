@@ -2,7 +2,7 @@
 # Units SI (m, s, rad); frames REP-103. Loaded and validated at start-up
 # (walkmate::load_planner_config): unknown keys and out-of-range values are errors.
 
-# Compliance law (method.md eq. 4): f(d) = A + (K - A) / (C + e^(-B (d - M)))^(1/v).
+# Compliance law (docs/method.md eq. 4): f(d) = A + (K - A) / (C + e^(-B (d - M)))^(1/v).
 # With lower=0, upper=1, c=1, v=1, midpoint_m=1 it is the study's R_c(d) = 1/(1+e^(-B(d-1))).
 compliance:
   lower: 0.0        # A

@@ -1,5 +1,5 @@
 #pragma once
-// The benchmark's figures for one run (spec/scenarios.md "Results"), computed from the
+// The benchmark's figures for one run (docs/scenarios.md "Results"), computed from the
 // simulator's log, i.e. from ground truth, never from the robot's own estimates.
 #include <optional>
 #include <string>

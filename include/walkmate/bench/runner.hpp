@@ -1,5 +1,5 @@
 #pragma once
-// The corridor benchmark runner (spec/scenarios.md "Command line"): runs scenario files through
+// The corridor benchmark runner (docs/scenarios.md "Command line"): runs scenario files through
 // the simulator with one or more controllers, in parallel over files, and reports per row.
 // One broken file never stops the others: its row carries the error.
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 // The blend: one small convex problem per 20 ms cycle that merges the person's push with the
-// corridor's suggestion, weighted by the compliance law R_c(d) (method.md section 2).
+// corridor's suggestion, weighted by the compliance law R_c(d) (docs/method.md section 2).
 //
 // Hard constraints (all in the base frame, v = (vx, vy)):
 //   speed        |v| <= max_speed * speed_factor,  |omega| <= max_omega * speed_factor

@@ -1,6 +1,6 @@
 #pragma once
-// Physical forward model of how a person's push reaches Pepper's joint signals (method.md
-// section 1; pepper-platform.md sections 1.3, 5, 5.2). Used by the simulator to produce the
+// Physical forward model of how a person's push reaches Pepper's joint signals (docs/method.md
+// section 1; docs/pepper-platform.md sections 1.3, 5, 5.2). Used by the simulator to produce the
 // joint signals the intent estimator reads, and by tests. The intent module never sees this.
 //
 // Model, per joint (knee pitch, hip pitch, hip roll, head yaw, head pitch), integrated with
@@ -33,7 +33,7 @@
 
 namespace walkmate::body {
 
-/// Where the person's hands are (spec/scenarios.md `user.contact`).
+/// Where the person's hands are (docs/scenarios.md `user.contact`).
 enum class Contact : std::uint8_t { back = 0, front_shoulders, neck, count };
 inline constexpr int kContactCount = static_cast<int>(Contact::count);
 /// "back", "front_shoulders", "neck".
@@ -86,7 +86,7 @@ struct JointParams {
 
 /// Defaults: stiffness/damping/friction are our assumptions (Pepper publishes none; chosen so a
 /// 15 N push on the back deflects the knee about 1 degree, damping ratio 0.7); inertia from the
-/// URDF link inertials; gear ratios, efforts and limits from the URDF (pepper-platform.md 5).
+/// URDF link inertials; gear ratios, efforts and limits from the URDF (docs/pepper-platform.md 5).
 inline constexpr std::array<JointParams, kJointCount> kDefaultJoints = {{
     // k     d     I      F_c   b     N       effort   lower      upper
     {500.0, 48.5, 2.40, 0.30, 0.5, 108.33, 27.702, -0.514872, 0.514872},   // KneePitch
@@ -127,7 +127,7 @@ struct BodyModelConfig {
   MassPoint above_hip_roll{8.85617, {-0.0255, 0.8473}}; ///< torso, neck, head, arms
   MassPoint head{1.51893, {-0.0349, 1.1015}};           ///< distal to HeadPitch
   /// Contact points at zero pose (base frame): upper back, front of the shoulders, back of the
-  /// head (pepper-platform.md 1.3: torso 0.82 m, shoulders 0.907 m at x -0.057, head 0.99 m).
+  /// head (docs/pepper-platform.md 1.3: torso 0.82 m, shoulders 0.907 m at x -0.057, head 0.99 m).
   std::array<BodyPoint, kContactCount> contacts{{{-0.10, 0.86}, {0.0, 0.91}, {-0.11, 1.05}}};
   std::uint64_t seed = 1;                ///< seed of the current noise
 };
@@ -135,7 +135,7 @@ struct BodyModelConfig {
 /// Empty when valid, else "body.<key> = <value>: rule".
 std::string check(const BodyModelConfig& c);
 
-/// Joint axis positions at zero pose in the base frame (pepper-platform.md 1.3).
+/// Joint axis positions at zero pose in the base frame (docs/pepper-platform.md 1.3).
 inline constexpr double kKneeAxisHeight = 0.334;
 inline constexpr double kHipPitchAxisHeight = 0.602;
 inline constexpr double kHipRollAxisHeight = 0.681;

@@ -1,7 +1,7 @@
 #pragma once
 // Pepper's base shell as a convex polygon in the base frame (base_footprint: on the floor under
 // the knee axis, REP-103) extruded over the shell's height band. The default polygon is a
-// rounded triangle fitted to pepper-platform.md section 1.2 (see pepper_shell_polygon()).
+// rounded triangle fitted to docs/pepper-platform.md section 1.2 (see pepper_shell_polygon()).
 #include <string>
 #include <vector>
 
@@ -12,7 +12,7 @@ namespace walkmate {
 /// The real-time queries transform the polygon into fixed-size arrays of this capacity.
 inline constexpr int kMaxFootprintVertices = 32;
 
-/// Pepper's shell (pepper-platform.md 1.2, hull of the Tibia collision mesh without wheels):
+/// Pepper's shell (docs/pepper-platform.md 1.2, hull of the Tibia collision mesh without wheels):
 /// 11 vertices, counter-clockwise from the front right, extents x in [-0.250, +0.180] m and
 /// y in [-0.237, +0.237] m. The flat front face is x = 0.18 (|y| <= 0.09); the "corners" at
 /// +-60 deg have support distance 0.255 m (doc: about 0.26), the rear corner is the vertex

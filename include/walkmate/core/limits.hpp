@@ -1,6 +1,6 @@
 #pragma once
-// Motion limits of the base. Defaults are the clinical trial's (method.md section 4) and
-// ALMotion's angular defaults (pepper-platform.md section 2).
+// Motion limits of the base. Defaults are the clinical trial's (docs/method.md section 4) and
+// ALMotion's angular defaults (docs/pepper-platform.md section 2).
 #include <string>
 
 namespace walkmate {

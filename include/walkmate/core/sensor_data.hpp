@@ -46,7 +46,7 @@ struct SensorFrame {
   Stamped<ContactSensors> contacts{};
 };
 
-/// Pepper's joints whose signals carry the person's push (method.md section 1).
+/// Pepper's joints whose signals carry the person's push (docs/method.md section 1).
 enum class JointId : std::uint8_t { knee_pitch = 0, hip_pitch, hip_roll, head_yaw, head_pitch, count };
 inline constexpr int kJointCount = static_cast<int>(JointId::count);
 const char* to_string(JointId j) noexcept;

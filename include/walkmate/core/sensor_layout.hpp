@@ -61,7 +61,7 @@ struct SensorLayout {
   double band_max_z_m = 0.4;
 };
 
-/// Pepper's base sensors (pepper-platform.md sections 3 and 4): three horizontal lasers of 15
+/// Pepper's base sensors (docs/pepper-platform.md sections 3 and 4): three horizontal lasers of 15
 /// segments over 60 degrees aimed at 0 and +-100.7 degrees, two sonars, two infrared spots,
 /// three bumpers.
 SensorLayout pepper_sensor_layout();

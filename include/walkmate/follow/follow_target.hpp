@@ -1,6 +1,6 @@
 #pragma once
 // The follow law: from the followed person's estimate and the robot's pose, the base twist u_h
-// the blender takes as the "person's intent" in follow mode (method.md finding 5: a crutch user
+// the blender takes as the "person's intent" in follow mode (docs/method.md finding 5: a crutch user
 // who cannot push; the robot walks close by, ahead and to the side, with no contact).
 //
 // The robot keeps a place fixed to the person's walking direction: ahead_m in front and
@@ -14,7 +14,7 @@
 // direction of travel in the front one (Pepper's lasers leave a blind gap between them).
 //
 // Distances to the person are measured from the base footprint to the person's estimated
-// centre, as the benchmark's follow metrics measure them (spec/scenarios.md, "follow"); the
+// centre, as the benchmark's follow metrics measure them (docs/scenarios.md, "follow"); the
 // place's offsets (ahead_m, lateral_m) are from the person's centre to the base origin.
 //
 // configure() throws InputError; compute() is noexcept and allocation-free.

@@ -13,7 +13,7 @@ namespace walkmate::intent {
 
 /// How current becomes torque for one joint, and the friction the estimator subtracts (eq. 1).
 struct JointModel {
-  double gear_ratio = 108.33;      ///< N (URDF transmission; pepper-platform.md 5)
+  double gear_ratio = 108.33;      ///< N (URDF transmission; docs/pepper-platform.md 5)
   double torque_constant = 0.02;   ///< k_t (N m / A): our assumption, the same as the body model's
   double coulomb = 0.0;            ///< friction model tau_f: Coulomb (N m) ...
   double viscous = 0.0;            ///< ... and viscous (N m s / rad)
@@ -62,7 +62,7 @@ struct AdaptationConfig {
 };
 
 struct SupervisionConfig {
-  bool start_locked = true;        ///< the therapist enables motion first (method.md section 3)
+  bool start_locked = true;        ///< the therapist enables motion first (docs/method.md section 3)
   double lock_hold = 1.0;          ///< s: head front + rear held together toggles the lock
   double tap_max = 0.4;            ///< s: a tap on the middle sensor is at most this long ...
   double tap_min = 0.03;           ///< ... and at least this long (rejects a glancing brush)
@@ -93,7 +93,7 @@ struct IntentConfig {
       {118.1, 0.02, 0.02, 0.02, 1.6, 1.0},     // HeadPitch
   }};
   /// Contact points (base frame at zero pose, x forward, z above floor) by ContactPoint: the
-  /// levers from the joint axes (pepper-platform.md 1.3) turn torques into forces.
+  /// levers from the joint axes (docs/pepper-platform.md 1.3) turn torques into forces.
   std::array<double, kContactPointCount> contact_x{{-0.10, 0.0, -0.11}};
   std::array<double, kContactPointCount> contact_z{{0.86, 0.91, 1.05}};
   FilterConfig filter;

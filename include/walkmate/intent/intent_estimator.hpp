@@ -1,5 +1,5 @@
 #pragma once
-// The person's intent from Pepper's joint signals (method.md sections 1, 3, 5): per joint
+// The person's intent from Pepper's joint signals (docs/method.md sections 1, 3, 5): per joint
 //   tau_ext   = tau_total - tau_f - tau_m     (eq. 1; tau_total from the current, signed by the
 //                                             deflection; tau_f a friction model; tau_m the
 //                                             holding torque calibrated while nobody touches)

@@ -1,5 +1,5 @@
 #pragma once
-// Per-patient input mapping (method.md section 5, findings 1-4 and 7): where the person pushes,
+// Per-patient input mapping (docs/method.md section 5, findings 1-4 and 7): where the person pushes,
 // which joints are read and with what gain, reversed orientation for front-shoulder pushing,
 // backward motion on/off, rotation or lateral translation for east/west, the speed gains and the
 // initial push threshold. Read from a strict YAML file (config/patients/example.yaml).
@@ -11,7 +11,7 @@
 
 namespace walkmate::intent {
 
-/// Where the person's hands are (spec/scenarios.md `user.contact`).
+/// Where the person's hands are (docs/scenarios.md `user.contact`).
 enum class ContactPoint : std::uint8_t { back = 0, front_shoulders, neck, count };
 inline constexpr int kContactPointCount = static_cast<int>(ContactPoint::count);
 const char* to_string(ContactPoint c) noexcept;

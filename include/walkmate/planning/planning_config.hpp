@@ -1,6 +1,6 @@
 #pragma once
 // Configuration of the corridor planner (issue 8). Lengths in metres, angles in radians, times in
-// seconds. Defaults are Pepper's (footprint from pepper-platform.md section 1.2) and the budgets
+// seconds. Defaults are Pepper's (footprint from docs/pepper-platform.md section 1.2) and the budgets
 // measured by benchmarks/planning (see docs in the benchmark's header comment).
 #include <string>
 #include <vector>

@@ -12,7 +12,7 @@ namespace walkmate {
 
 /// Freshness timeouts (s): a source older than this (or never received, or stamped in the
 /// future) is stale and the robot stops. Defaults allow about three missed updates at the
-/// rates in pepper-platform.md (lasers 6.66 Hz, sonars ~10 Hz, joints/odometry 50 Hz).
+/// rates in docs/pepper-platform.md (lasers 6.66 Hz, sonars ~10 Hz, joints/odometry 50 Hz).
 struct SourceTimeouts {
   double odometry_s = 0.1;
   double laser_s = 0.5;
@@ -50,7 +50,7 @@ struct SafetyConfig {
   bool require_person = false;    ///< follow mode: the external person pose must be fresh
   double max_plausible_speed = 1.5;  ///< |odometry velocity| above this (m/s) is invalid
   double max_plausible_omega = 4.0;  ///< |odometry yaw rate| above this (rad/s) is invalid
-  /// Joint angle ranges: Pepper's URDF limits (pepper-platform.md section 5) plus margin_rad.
+  /// Joint angle ranges: Pepper's URDF limits (docs/pepper-platform.md section 5) plus margin_rad.
   std::array<JointRange, kJointCount> joint_angles{
       JointRange{-0.514872, 0.514872}, JointRange{-1.03847, 1.03847}, JointRange{-0.514872, 0.514872},
       JointRange{-2.08567, 2.08567}, JointRange{-0.706858, 0.637045}};

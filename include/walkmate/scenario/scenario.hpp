@@ -1,5 +1,5 @@
 #pragma once
-// A corridor-benchmark scenario, as specified in the scenario contract (spec/scenarios.md v1):
+// A corridor-benchmark scenario, as specified in the scenario contract (docs/scenarios.md v1):
 // the building, the start, the mode, where the simulated person wants to go and who that person
 // is, the obstacles that are in the world but not in the robot's map, limits and injected faults.
 #include <cstdint>

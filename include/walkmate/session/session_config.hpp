@@ -27,9 +27,9 @@ struct SessionConfig {
   double merge_gap_s = 0.3;
 
   // --- takeovers ------------------------------------------------------------------------------
-  /// The robot took over while R_c is below this (method.md eq. 5: 0.5 at d = 1 m) and the
+  /// The robot took over while R_c is below this (docs/method.md eq. 5: 0.5 at d = 1 m) and the
   /// person's intent moves toward the nearest obstacle faster than takeover_toward_mps: R_c
-  /// only limits the component toward the obstacle (method.md section 2), so walking along a
+  /// only limits the component toward the obstacle (docs/method.md section 2), so walking along a
   /// corridor wall with a low R_c is not a takeover ...
   double takeover_compliance = 0.5;
   double takeover_toward_mps = 0.05;

@@ -13,7 +13,7 @@ namespace walkmate::sim {
 using Polygon = std::vector<Vec2>;
 
 /// Pepper's base shell in the base frame (base_footprint), counter-clockwise: the clearance
-/// module's pepper_shell_polygon() (pepper-platform.md 1.2), so truth and robot agree on shape.
+/// module's pepper_shell_polygon() (docs/pepper-platform.md 1.2), so truth and robot agree on shape.
 Polygon pepper_shell_footprint();
 
 /// The polygon's vertices mapped by map_T_local (into out, which is resized).

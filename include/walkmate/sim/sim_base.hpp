@@ -17,7 +17,7 @@
 namespace walkmate::sim {
 
 struct BaseParams {
-  /// The platform's own ceiling (ALMotion maxima, pepper-platform.md section 2). The scenario's
+  /// The platform's own ceiling (ALMotion maxima, docs/pepper-platform.md section 2). The scenario's
   /// limits are for the controller to respect; the base does not enforce them, so the benchmark
   /// can see a controller that exceeds them.
   MotionLimits hardware{0.55, 0.55, 2.0, 3.0};

@@ -1,5 +1,5 @@
 #pragma once
-// The simulated person, one model per profile (spec/scenarios.md "What the simulated person
+// The simulated person, one model per profile (docs/scenarios.md "What the simulated person
 // does"). The person wants to walk its route straight from point to point at its speed,
 // ignorant of obstacles that are not in the map.
 //

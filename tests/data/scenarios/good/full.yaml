@@ -1,4 +1,4 @@
-# Every field of the scenario contract (spec/scenarios.md v1), on the real G4S office map.
+# Every field of the scenario contract (docs/scenarios.md v1), on the real G4S office map.
 version: 1
 name: g4s_every_field
 map: ../../../../maps/g4s_office.yaml
