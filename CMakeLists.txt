@@ -52,3 +52,4 @@ if(WALKMATE_BUILD_TESTS)
 endif()
 
 include(WalkmateInstall)
+include(WalkmateDocs)          # the `docs` target: Doxygen API reference, warnings as errors

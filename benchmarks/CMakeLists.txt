@@ -16,6 +16,8 @@ if(WALKMATE_BUILD_TESTS)
     -DSUITE=${PROJECT_SOURCE_DIR}/maps/scenarios -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_exit_codes
     -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_exit_codes.cmake)
   set_tests_properties(bench_cli_exit_codes PROPERTIES TIMEOUT 300 LABELS bench)
+  add_test(NAME bench_version COMMAND walkmate-bench --version)
+  set_tests_properties(bench_version PROPERTIES PASS_REGULAR_EXPRESSION "^walkmate-bench ${PROJECT_VERSION}\n$" LABELS bench)
 endif()
 
 # walkmate_add_micro_benchmark(<name> MODULES <module>... SOURCES <files>)
@@ -43,12 +45,16 @@ foreach(m IN LISTS planning_bench_modules)
   target_link_libraries(walkmate-bench-planning PRIVATE walkmate_${m})
 endforeach()
 target_link_libraries(walkmate-bench-planning PRIVATE walkmate_warnings CLI11::CLI11 walkmate::ompl)
-target_compile_definitions(walkmate-bench-planning PRIVATE WALKMATE_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_compile_definitions(walkmate-bench-planning PRIVATE WALKMATE_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+  WALKMATE_VERSION="${PROJECT_VERSION}")
 if(WALKMATE_BUILD_TESTS)
   # The default run (100 pairs per map, about 10 s) as a CI check of success rate, path length
   # and clearance; the timing goal is judged by running the program itself (not under CI load).
   add_test(NAME bench_planning_maps COMMAND walkmate-bench-planning --ignore-time)
   set_tests_properties(bench_planning_maps PROPERTIES TIMEOUT 120 LABELS "planning;benchmark")
+  add_test(NAME bench_planning_version COMMAND walkmate-bench-planning --version)
+  set_tests_properties(bench_planning_version PROPERTIES
+    PASS_REGULAR_EXPRESSION "^walkmate-bench-planning ${PROJECT_VERSION}\n$" LABELS bench)
 endif()
 walkmate_add_micro_benchmark(bench_follow MODULES follow scenario SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_follow.cpp)
 walkmate_add_micro_benchmark(bench_perception MODULES perception SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_perception.cpp)

@@ -11,6 +11,8 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # sanitizer and libFuzzer builds (reliability checks)
+  libpng-dev                    # PNG map images
+  doxygen                       # the API reference (cmake --build build --target docs)
 )
 
 missing=()

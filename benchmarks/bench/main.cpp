@@ -10,6 +10,7 @@ namespace {
 int run_cli(int argc, const char* const* argv) {
   CLI::App app{"walkmate-bench " WALKMATE_VERSION ": corridor benchmark for shared-control walking"};
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", "walkmate-bench " WALKMATE_VERSION, "print the version and exit");
   int exit_code = 0;
   walkmate::bench::add_validate_command(app, &exit_code);
   walkmate::bench::add_run_command(app, &exit_code);

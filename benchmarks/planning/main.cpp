@@ -72,6 +72,7 @@ std::vector<Pair> draw_pairs(const GridSearch& gs, std::size_t count, double min
 
 int main(int argc, char** argv) {
   CLI::App app{"walkmate planning benchmark over the real maps"};
+  app.set_version_flag("--version", "walkmate-bench-planning " WALKMATE_VERSION, "print the version and exit");
   bool full = false;
   std::size_t pairs_per_map = 0;
   unsigned int seed = 1;
