@@ -66,3 +66,11 @@ endif()
 add_test(NAME repository_no_outside_references
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/no_outside_references.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(repository_no_outside_references PROPERTIES SKIP_RETURN_CODE 77 LABELS repository)
+
+# validate lists every problem of a file, not only its first (tests/data/scenarios/problems).
+if(TARGET walkmate-bench)
+  add_test(NAME bench_validate_lists_every_problem
+    COMMAND walkmate-bench validate ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/problems/many_problems.yaml)
+  set_tests_properties(bench_validate_lists_every_problem PROPERTIES
+    PASS_REGULAR_EXPRESSION "mode = 'asisted'.*route\\[0\\]\\.y = '\\.nan'.*duration = '-3'.*user\\.profile = 'sprinter'.*obstacles\\[0\\]\\.size_y.*seeed: unknown key")
+endif()

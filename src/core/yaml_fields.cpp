@@ -270,6 +270,12 @@ std::vector<Fields> Fields::maps(const std::string& key) const {
 YAML::Node Fields::raw(const std::string& key) const { return get(key); }
 
 void Fields::finish() const {
+  Problems problems;
+  finish(problems);
+  if (!problems.empty()) throw problems.errors().front();
+}
+
+void Fields::finish(Problems& problems) const {
   for (const auto& kv : node_) {
     const YAML::Node k = kv.first;
     const std::string name = k.IsScalar() ? k.Scalar() : describe(k);
@@ -283,8 +289,19 @@ void Fields::finish() const {
         hint = " (did you mean '" + known + "'?)";
       }
     }
-    fail_at(k, name, "", "unknown key" + hint);
+    problems.check([&] { fail_at(k, name, "", "unknown key" + hint); });
   }
+}
+
+bool Problems::clean(const std::string& key) const {
+  for (const InputError& e : errors_) {
+    const std::string& k = e.key();
+    if (k == key || (k.size() > key.size() && k.compare(0, key.size(), key) == 0 &&
+                     (k[key.size()] == '.' || k[key.size()] == '['))) {
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace walkmate::yaml

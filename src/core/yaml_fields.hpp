@@ -21,6 +21,8 @@ YAML::Node load_file(const std::string& path);
 /// Parses text (name is used in messages).
 YAML::Node load_string(const std::string& text, const std::string& name);
 
+class Problems;
+
 class Fields {
  public:
   /// node must be a YAML map (else InputError). path is the dotted key of node ("" at the top).
@@ -62,6 +64,8 @@ class Fields {
 
   /// Throws InputError for the first key of this map that was never read.
   void finish() const;
+  /// Adds one problem per key of this map that was never read (see Problems).
+  void finish(Problems& problems) const;
   /// Throws InputError for key with the given value text and reason.
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& reason) const;
   /// Throws InputError about this map as a whole.
@@ -78,6 +82,33 @@ class Fields {
   std::string file_;
   std::string path_;
   std::shared_ptr<std::set<std::string>> read_;
+};
+
+/// The problems of one file, collected so that a reader reports all of them at once: each part
+/// of the file that can be read on its own is read inside check(), which keeps the InputError
+/// it throws and lets reading go on with the next part.
+class Problems {
+ public:
+  /// Runs read(); keeps the InputError it throws. True when read() finished.
+  template <class Read>
+  bool check(Read&& read) {
+    try {
+      read();
+      return true;
+    } catch (const InputError& e) {
+      errors_.push_back(e);
+      return false;
+    }
+  }
+  void add(const InputError& e) { errors_.push_back(e); }
+  bool empty() const noexcept { return errors_.empty(); }
+  /// True when no problem concerns key or a key inside it ("user" covers "user.track.id").
+  bool clean(const std::string& key) const;
+  /// In the order found.
+  const std::vector<InputError>& errors() const noexcept { return errors_; }
+
+ private:
+  std::vector<InputError> errors_;
 };
 
 /// Text of a scalar node for messages (or "<map>", "<sequence>", "" for null).

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "walkmate/core/error.hpp"
 #include "walkmate/core/geometry.hpp"
 
 namespace walkmate {
@@ -116,11 +117,17 @@ const std::vector<std::string>& fault_sensor_names();
 /// Reads and checks a scenario file. Throws InputError naming the file, key, value and reason.
 /// Checks the form of every field, not the referenced files (see validate_scenario).
 Scenario load_scenario(const std::string& path);
+/// As load_scenario(), from text (path is used in messages).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& path);
+/// Reads a scenario and lists, in the file's order, every problem of its form that the rest of
+/// the file can still be read around: each key and each list entry is read on its own. A YAML
+/// syntax error is the file's one problem. The scenario is complete only when problems is empty.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& path, std::vector<InputError>& problems);
 
 /// Everything load_scenario() checks, plus the referenced files: the map loads and the start
 /// and route lie inside it, the start is not inside a wall, a replayed track exists and holds
-/// the pedestrian id. Returns the problems found (empty: valid); never throws.
+/// the pedestrian id. Returns every problem found, each as "file:line:column: key = 'value':
+/// reason" (empty: valid); never throws.
 std::vector<std::string> validate_scenario(const std::string& path);
 
 /// Scenario files named by paths: files as given, folders searched recursively for *.yaml,
