@@ -5,6 +5,7 @@ find_package(ccd REQUIRED)                           # ccd (libccd, FCL's GJK/EP
 find_package(fcl 0.7 REQUIRED)                       # fcl
 find_package(NLopt 2.7 REQUIRED)                     # NLopt::nlopt
 find_package(yaml-cpp 0.7 REQUIRED)                  # yaml-cpp
+find_package(PNG 1.6 REQUIRED)                       # PNG::PNG (libpng: PNG map images)
 find_package(Threads REQUIRED)
 
 # Debian's omplConfig.cmake appends Boost libraries (boost_system, ...) that Debian 12 does not

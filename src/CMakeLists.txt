@@ -1,6 +1,6 @@
 # Modules, bottom-up. Each module is src/<name>/*.cpp with headers in include/walkmate/<name>/.
 walkmate_add_module(core DEPS yaml-cpp Eigen3::Eigen)
-walkmate_add_module(map USES core)
+walkmate_add_module(map USES core DEPS PNG::PNG)
 walkmate_add_module(scenario USES core map)
 walkmate_add_module(clearance USES core map DEPS fcl octomap octomath)
 # The follow law measures the person from the footprint and checks its place in the prior map.

@@ -61,12 +61,15 @@ struct MapServerMetadata {
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
   bool negate = false;
-  std::string mode = "trinary"; ///< trinary | scale | raw (scale and raw are thresholded as trinary)
+  std::string mode = "trinary"; ///< trinary | scale | raw, as map_server reads them (docs/scenarios.md)
 };
 
-/// Loads a ROS map_server map (YAML + 8/16-bit binary or ASCII PGM). Cells are classified by the
-/// trinary rule: p = (255 - v) / 255 (v / 255 with negate), occupied if p > occupied_thresh,
-/// free if p < free_thresh, else unknown. Throws InputError naming the file, key and value.
+/// Loads a ROS map_server map: the YAML and its image, an 8/16-bit binary or ASCII PGM or a PNG
+/// (grey, grey + alpha, RGB, RGBA, palette). Pixels are read in the YAML's `mode` as
+/// map_server reads them: in trinary, occ = 1 - the pixel's mean shade (the shade with negate),
+/// occupied if occ > occupied_thresh, free if occ < free_thresh, else unknown; scale and raw as
+/// docs/scenarios.md ("Map images") gives them, a probability between free and occupied being
+/// an unknown cell. Throws InputError naming the file, key and value.
 OccupancyGrid load_map_server(const std::string& yaml_path, MapServerMetadata* metadata = nullptr);
 
 /// Writes yaml_path and a PGM next to it (same stem): 254 free, 0 occupied, 205 unknown,
