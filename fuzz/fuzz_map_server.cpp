@@ -1,6 +1,7 @@
-// ROS map_server maps: one input holds the YAML and the PGM, split at the first "\n%%PGM%%\n"
-// (no separator: all YAML, empty image). They are written as map.yaml and map.pgm in the temp
-// folder and load_map_server() reads them the way a robot reads a map folder.
+// ROS map_server maps: one input holds the YAML and the image (PGM or PNG), split at the first
+// "\n%%PGM%%\n" (no separator: all YAML, empty image). They are written as map.yaml and map.pgm
+// in the temp folder (the reader tells a PNG by its signature, not its name) and
+// load_map_server() reads them the way a robot reads a map folder.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,6 +41,26 @@ void write_png(const fs::path& p, int width, int height, png_uint_32 format, con
   image.height = static_cast<png_uint_32>(height);
   image.format = format;
   ASSERT_NE(png_image_write_to_file(&image, p.string().c_str(), 0, pixels, 0, nullptr), 0) << image.message;
+}
+
+// Writes an 8-bit grey image with Adam7 interlacing (libpng's full API: the simplified one
+// writes no interlaced images). libpng's default error handling aborts, which fails the test.
+void write_interlaced_grey_png(const fs::path& p, int width, int height, const std::vector<std::uint8_t>& grey) {
+  std::FILE* file = std::fopen(p.string().c_str(), "wb");
+  ASSERT_NE(file, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_ADAM7, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  std::vector<png_bytep> rows;
+  for (int y = 0; y < height; ++y) {
+    rows.push_back(const_cast<png_bytep>(grey.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width)));
+  }
+  png_set_rows(png, info, rows.data());
+  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(file);
 }
 
 // A one-row map of the given pixels; returns its cells from left to right.
@@ -155,6 +176,25 @@ TEST(MapPng, RawTakesThePixelAsTheOccupancyValue) {
 TEST(MapPng, SixteenBitGreyReadsLikeEightBit) {
   const std::uint16_t grey16[] = {0, 65278, 52685};  // 0, 254, 205 scaled by 257
   EXPECT_EQ(cells_of("grey16", "", 3, PNG_FORMAT_LINEAR_Y, grey16), (std::vector<Cell>{O, F, U}));
+}
+
+TEST(MapPng, AnInterlacedPngReadsLikeTheSameImageWithoutInterlacing) {
+  const int width = 37, height = 23;  // not multiples of Adam7's 8 x 8 blocks
+  std::vector<std::uint8_t> grey(static_cast<std::size_t>(width * height));
+  for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = static_cast<std::uint8_t>((i * 97u) % 256u);
+  const fs::path dir = scratch_dir();
+  write_png(dir / "plain.png", width, height, PNG_FORMAT_GRAY, grey.data());
+  write_interlaced_grey_png(dir / "adam7.png", width, height, grey);
+  write_text(dir / "plain.yaml", "image: plain.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  write_text(dir / "adam7.yaml", "image: adam7.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  const OccupancyGrid plain = load_map_server((dir / "plain.yaml").string());
+  const OccupancyGrid adam7 = load_map_server((dir / "adam7.yaml").string());
+  ASSERT_EQ(adam7.width(), width);
+  ASSERT_EQ(adam7.height(), height);
+  EXPECT_TRUE(adam7.cells() == plain.cells());
+  EXPECT_GT(adam7.count(Cell::free), 0u);
+  EXPECT_GT(adam7.count(Cell::occupied), 0u);
+  EXPECT_GT(adam7.count(Cell::unknown), 0u);
 }
 
 TEST(MapPng, ImageRowZeroIsTheTopEdge) {
