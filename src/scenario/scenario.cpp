@@ -318,14 +318,22 @@ Scenario read_scenario(const yaml::Fields& f, const std::string& path, yaml::Pro
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& path, std::vector<InputError>& problems) {
-  yaml::Problems found;
+namespace {
+// The scenario and its problems in the order the keys are read (the order of the checks).
+Scenario read_text(const std::string& yaml_text, const std::string& path, yaml::Problems& found) {
   Scenario s;
   found.check([&] {
     const YAML::Node root = yaml::load_string(yaml_text, path);
     const yaml::Fields f(root, path);
     s = read_scenario(f, path, found);
   });
+  return s;
+}
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& path, std::vector<InputError>& problems) {
+  yaml::Problems found;
+  Scenario s = read_text(yaml_text, path, found);
   problems = found.errors();
   // In the file's order, whatever order the keys were read in (problems without a line first).
   std::stable_sort(problems.begin(), problems.end(), [](const InputError& a, const InputError& b) {
@@ -334,10 +342,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& path, s
   return s;
 }
 
+// The first problem in reading order: the one a reader that stops at the first problem meets
+// (a missing route, found after every key was read, comes after a bad mode whatever the lines).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& path) {
-  std::vector<InputError> problems;
-  Scenario s = parse_scenario(yaml_text, path, problems);
-  if (!problems.empty()) throw problems.front();
+  yaml::Problems found;
+  Scenario s = read_text(yaml_text, path, found);
+  if (!found.empty()) throw found.errors().front();
   return s;
 }
 

@@ -87,3 +87,20 @@ TEST(ScenarioProblems, TheCollectingParserKeepsEachProblemsFieldsAndTheThrowingO
     EXPECT_EQ(e.key(), "version");
   }
 }
+
+TEST(ScenarioProblems, TheThrowingParserReportsABadKeyBeforeAMissingRoute) {
+  // The missing route is only known once every key is read (and points at line 1); the bad
+  // mode, on line 5, is the problem a run reports.
+  const std::string text = "version: 1\nname: b\nmap: m.yaml\nstart: {x: 0, y: 0}\nmode: fly\n";
+  std::vector<InputError> problems;
+  (void)parse_scenario(text, "b.yaml", problems);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].key(), "route");
+  EXPECT_EQ(problems[1].key(), "mode");
+  try {
+    (void)parse_scenario(text, "b.yaml");
+    FAIL() << "a scenario with problems must throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "mode");
+  }
+}

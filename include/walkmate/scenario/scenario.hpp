@@ -117,7 +117,8 @@ const std::vector<std::string>& fault_sensor_names();
 /// Reads and checks a scenario file. Throws InputError naming the file, key, value and reason.
 /// Checks the form of every field, not the referenced files (see validate_scenario).
 Scenario load_scenario(const std::string& path);
-/// As load_scenario(), from text (path is used in messages).
+/// As load_scenario(), from text (path is used in messages). Throws the first problem met in
+/// reading order (a bad key before a missing one that is only known at the end).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& path);
 /// Reads a scenario and lists, in the file's order, every problem of its form that the rest of
 /// the file can still be read around: each key and each list entry is read on its own. A YAML
