@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(benchmark REQUIRED)
 
-# walkmate-bench: the corridor benchmark CLI (spec/scenarios.md). One file per subcommand in
+# walkmate-bench: the corridor benchmark CLI (docs/scenarios.md). One file per subcommand in
 # bench/ (cmd_<name>.cpp registers itself in main.cpp); the logic lives in the library.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(walkmate-bench ${bench_sources})
@@ -22,6 +22,8 @@ if(WALKMATE_BUILD_TESTS)
     -DCHROME=${WALKMATE_CHROMIUM} -DSUITE=${PROJECT_SOURCE_DIR}/maps/scenarios
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/report_in_browser -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/report_in_browser.cmake)
   set_tests_properties(bench_report_in_browser PROPERTIES TIMEOUT 600 LABELS bench)
+  add_test(NAME bench_version COMMAND walkmate-bench --version)
+  set_tests_properties(bench_version PROPERTIES PASS_REGULAR_EXPRESSION "^walkmate-bench ${PROJECT_VERSION}\n$" LABELS bench)
 endif()
 
 # walkmate_add_micro_benchmark(<name> MODULES <module>... SOURCES <files>)
@@ -49,12 +51,16 @@ foreach(m IN LISTS planning_bench_modules)
   target_link_libraries(walkmate-bench-planning PRIVATE walkmate_${m})
 endforeach()
 target_link_libraries(walkmate-bench-planning PRIVATE walkmate_warnings CLI11::CLI11 walkmate::ompl)
-target_compile_definitions(walkmate-bench-planning PRIVATE WALKMATE_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_compile_definitions(walkmate-bench-planning PRIVATE WALKMATE_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+  WALKMATE_VERSION="${PROJECT_VERSION}")
 if(WALKMATE_BUILD_TESTS)
   # The default run (100 pairs per map, about 10 s) as a CI check of success rate, path length
   # and clearance; the timing goal is judged by running the program itself (not under CI load).
   add_test(NAME bench_planning_maps COMMAND walkmate-bench-planning --ignore-time)
   set_tests_properties(bench_planning_maps PROPERTIES TIMEOUT 120 LABELS "planning;benchmark")
+  add_test(NAME bench_planning_version COMMAND walkmate-bench-planning --version)
+  set_tests_properties(bench_planning_version PROPERTIES
+    PASS_REGULAR_EXPRESSION "^walkmate-bench-planning ${PROJECT_VERSION}\n$" LABELS bench)
 endif()
 walkmate_add_micro_benchmark(bench_follow MODULES follow scenario SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_follow.cpp)
 walkmate_add_micro_benchmark(bench_perception MODULES perception SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_perception.cpp)

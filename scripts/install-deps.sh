@@ -13,6 +13,8 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev   # sanitizer and libFuzzer builds (reliability checks)
   slurm-wlm munge               # the Slurm campaign test (a one-node cluster on localhost)
   chromium                      # the HTML report's test in a headless browser
+  libpng-dev                    # PNG map images
+  doxygen                       # the API reference (cmake --build build --target docs)
 )
 
 missing=()
