@@ -14,5 +14,6 @@ void add_run_command(CLI::App& app, int* exit_code);
 int run_suite(const std::vector<std::string>& paths, const std::string& out_dir, int jobs,
               const std::vector<std::string>& controllers, int seeds = 1);
 void add_map_from_log_command(CLI::App& app, int* exit_code);
+void add_generate_command(CLI::App& app, int* exit_code);
 
 }  // namespace walkmate::bench

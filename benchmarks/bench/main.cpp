@@ -14,6 +14,7 @@ int run_cli(int argc, const char* const* argv) {
   walkmate::bench::add_validate_command(app, &exit_code);
   walkmate::bench::add_run_command(app, &exit_code);
   walkmate::bench::add_map_from_log_command(app, &exit_code);
+  walkmate::bench::add_generate_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

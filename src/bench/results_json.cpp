@@ -23,6 +23,9 @@ json row_json(const ScenarioResult& r) {
   j["file"] = r.file;
   j["mode"] = r.mode.empty() ? json(nullptr) : json(r.mode);
   j["profile"] = r.profile.empty() ? json(nullptr) : json(r.profile);
+  j["kind"] = r.kind.empty() ? json(nullptr) : json(r.kind);
+  j["map"] = r.map.empty() ? json(nullptr) : json(r.map);
+  j["contact"] = r.contact.empty() ? json(nullptr) : json(r.contact);
   j["error"] = r.error ? json(*r.error) : json(nullptr);
   j["controller"] = r.controller.empty() ? json(nullptr) : json(r.controller);
   if (r.metrics) {

@@ -47,6 +47,9 @@ ScenarioResult run_with(const Scenario& s, const sim::Simulation& simulation, co
   r.controller = controller_name;
   r.mode = to_string(s.mode);
   r.profile = to_string(s.user.profile);
+  r.kind = s.kind;
+  r.map = file_stem(s.map);
+  r.contact = to_string(s.user.contact);
   r.seed = s.seed;
   r.has_expect = s.expect.success || s.expect.collisions || s.expect.min_clearance_m || s.expect.min_agreement ||
                  s.expect.max_time_s;

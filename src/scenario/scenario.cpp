@@ -1,6 +1,7 @@
 #include "walkmate/scenario/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -211,6 +212,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& path) {
   s.version = 1;
   s.name = f.text("name");
   if (s.name.empty()) f.fail("name", "", "must not be empty");
+  s.kind = f.text("kind", "");
+  for (const char c : s.kind) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
+      f.fail("kind", s.kind, "a kind is one word of letters, digits, '_' and '-' (e.g. pushed_obstacles)");
+    }
+  }
   s.map = f.text("map");
   s.map_path = resolve(path, s.map);
   s.start = read_pose(f.map("start"), false);

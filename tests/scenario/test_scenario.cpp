@@ -183,3 +183,13 @@ TEST(PedestrianTracks, MalformedRowsNameTheLine) {
     EXPECT_EQ(e.value(), "abc");
   }
 }
+
+// Extension (issue 19): a scenario's kind is read, optional, and one word.
+TEST(ScenarioKind, IsReadOptionalAndOneWord) {
+  const std::string base =
+      "version: 1\nname: k\nmap: m.yaml\nstart: {x: 0, y: 0}\nmode: assisted\nroute:\n  - {x: 1, y: 0}\n";
+  EXPECT_EQ(walkmate::parse_scenario(base, "k.yaml").kind, "");
+  EXPECT_EQ(walkmate::parse_scenario(base + "kind: pushed_obstacles\n", "k.yaml").kind, "pushed_obstacles");
+  EXPECT_THROW(walkmate::parse_scenario(base + "kind: two words\n", "k.yaml"), walkmate::InputError);
+  EXPECT_THROW(walkmate::parse_scenario(base + "kind: [a]\n", "k.yaml"), walkmate::InputError);
+}

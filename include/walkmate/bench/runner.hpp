@@ -39,6 +39,7 @@ struct ScenarioResult {
   std::string name;
   std::string controller;
   std::string mode, profile;
+  std::string kind, map, contact;     ///< the scenario's kind (may be empty), map stem, contact
   std::optional<std::string> error;   ///< set when it could not run (then no metrics)
   std::optional<RunMetrics> metrics;
   std::vector<std::string> expect_failures;

@@ -93,6 +93,9 @@ struct ExpectSpec {
 struct Scenario {
   int version = 1;
   std::string name;
+  /// Extension (issue 19): what sort of walk this is (e.g. the generator's pushed_obstacles),
+  /// carried into results.json so that a campaign can be read by kind. Empty when not given.
+  std::string kind;
   std::string file;        ///< the scenario file's path, as given
   std::string map;         ///< as written
   std::string map_path;    ///< resolved against the scenario's folder
