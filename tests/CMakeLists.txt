@@ -60,4 +60,14 @@ if(TARGET walkmate-bench)
     COMMAND walkmate-bench validate ${CMAKE_CURRENT_SOURCE_DIR}/data/scenarios/broken)
   set_tests_properties(bench_validate_reports_every_broken_file PROPERTIES
     PASS_REGULAR_EXPRESSION "11 scenario file\\(s\\) checked, 11 with errors")
+  # generate (issue 19) through the CLI: files the validator accepts; a missing map is exit 2.
+  add_test(NAME bench_generate_office COMMAND walkmate-bench generate ${PROJECT_SOURCE_DIR}/maps/walkmate_office.yaml
+    --count 12 --seed 3 --twins --out ${CMAKE_CURRENT_BINARY_DIR}/generated_office)
+  set_tests_properties(bench_generate_office PROPERTIES FIXTURES_SETUP generated_office
+    PASS_REGULAR_EXPRESSION "12 scenario\\(s\\)")
+  add_test(NAME bench_generate_office_validates COMMAND walkmate-bench validate ${CMAKE_CURRENT_BINARY_DIR}/generated_office)
+  set_tests_properties(bench_generate_office_validates PROPERTIES FIXTURES_REQUIRED generated_office)
+  add_test(NAME bench_generate_missing_map COMMAND walkmate-bench generate ${CMAKE_CURRENT_BINARY_DIR}/no_such_map.yaml
+    --count 2 --out ${CMAKE_CURRENT_BINARY_DIR}/generated_missing)
+  set_tests_properties(bench_generate_missing_map PROPERTIES WILL_FAIL TRUE)
 endif()
