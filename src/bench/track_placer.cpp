@@ -158,11 +158,11 @@ TrackLibrary::TrackLibrary(const std::string& dir) : dir_(dir) {
     for (const auto& [id, samples] : tracks.by_id) {
       if (samples.size() < 10) continue;
       RecordedWalk w = make_walk(f.filename().string(), f.string(), id, samples);
-      if (w.length >= 7.0 && w.length <= 30.0 && w.recorded_speed > 0.2) walks_.push_back(std::move(w));
+      if (w.length >= 5.0 && w.length <= 30.0 && w.recorded_speed > 0.2) walks_.push_back(std::move(w));
     }
   }
   if (walks_.empty()) {
-    throw InputError(dir, "", "", "no recorded walks of 7-30 m in *.txt (ETH/UCY format) in this folder");
+    throw InputError(dir, "", "", "no recorded walks of 5-30 m in *.txt (ETH/UCY format) in this folder");
   }
 }
 
@@ -185,7 +185,12 @@ std::optional<PlacedTrack> place_track(const MapSpace& space, GeneratorRng& rng,
   }
   if (pool.empty()) return std::nullopt;
   for (int attempt = 0; attempt < 1500; ++attempt) {
-    const RecordedWalk& w = *pool[rng.index(pool.size())];
+    // Walks of 7 m and more first; a building without that much straight room gets shorter ones.
+    const double min_length = attempt < 1000 ? 7.0 : 5.0;
+    const RecordedWalk* pick = pool[rng.index(pool.size())];
+    for (int k = 0; k < 20 && pick->length < min_length; ++k) pick = pool[rng.index(pool.size())];
+    if (pick->length < min_length) continue;
+    const RecordedWalk& w = *pick;
     const Vec2 anchor = space.roomy_point(rng.index(space.roomy_count()));
     const Vec2 c = chord(w);
     const double reach = norm(c);

@@ -1,5 +1,5 @@
 #pragma once
-// Recorded ETH/UCY walks for generated follow scenarios: the library of usable walks (7-30 m,
+// Recorded ETH/UCY walks for generated follow scenarios: the library of usable walks (5-30 m,
 // classified as stopping or turning back), and their placement into a building's free space,
 // rotated along a free direction and shifted so that every sample keeps room for a walker,
 // with the scene's other pedestrians (the crowd) who stay out of the walls.
@@ -53,8 +53,8 @@ struct PlacedTrack {
   std::string note;
 };
 
-/// A recorded walk of that variant placed into the map, replayed at `speed` (m/s). Nothing when
-/// no walk fits after a few hundred tries.
+/// A recorded walk of that variant placed into the map, replayed at `speed` (m/s): one of 7 m or
+/// more when one fits, else one of 5 m or more. Nothing when no walk fits after 1,500 tries.
 std::optional<PlacedTrack> place_track(const MapSpace& space, GeneratorRng& rng, const TrackLibrary& library,
                                        WalkVariant variant, double speed);
 
