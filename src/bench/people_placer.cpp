@@ -12,6 +12,9 @@ namespace {
 constexpr double kRadius = 0.25;           // a pedestrian's body (m)
 constexpr double kWallClearance = 0.3;     // their walk keeps this from the walls (m)
 constexpr double kStartDelay = 2.0;        // the user sets off about this long after t = 0 (s)
+// Free width (m) where an oncoming walker and the robot pass side by side: the walker's body,
+// the shell's width (0.47 m) and 0.3 m to spare on each side of each.
+constexpr double kPassingWidth = 2.0;
 
 Vec2 left_normal(Vec2 d) { return {-d.y, d.x}; }
 
@@ -33,19 +36,48 @@ bool walk_clear(const MapSpace& space, const std::vector<Vec2>& points) {
   return true;
 }
 
+// Stretches [from, to] of the route (arc lengths) where the way is at least `width` wide.
+std::vector<std::pair<double, double>> wide_stretches(const MapSpace& space, const std::vector<Vec2>& poly,
+                                                      double width) {
+  std::vector<std::pair<double, double>> out;
+  const double length = polyline_length(poly);
+  double begin = -1.0;
+  for (double s = 0.0;; s = std::min(length, s + 0.25)) {
+    const PolylinePoint at = point_along(poly, s);
+    const Vec2 n = left_normal(at.direction);
+    const bool wide = space.free_run(at.position, n, 0.05, width) + space.free_run(at.position, -n, 0.05, width) >= width;
+    if (wide && begin < 0.0) begin = s;
+    if ((!wide || s >= length) && begin >= 0.0) {
+      out.emplace_back(begin, s);
+      begin = -1.0;
+    }
+    if (s >= length) break;
+  }
+  return out;
+}
+
 std::optional<PlacedPerson> oncoming(const MapSpace& space, GeneratorRng& rng, const SampledRoute& route,
                                      bool close) {
   const std::vector<Vec2> poly = route.polyline();
-  const double length = polyline_length(poly);
-  const double from = std::min(length, rng.uniform(8.0, 16.0));
+  // Only where the way is wide enough for the walker and the robot side by side: a walker who
+  // never gives way would leave the robot no way past in a doorway.
+  std::vector<std::pair<double, double>> stretches;
+  for (const auto& st : wide_stretches(space, poly, kPassingWidth)) {
+    if (st.second - st.first >= 5.0) stretches.push_back(st);
+  }
+  if (stretches.empty()) return std::nullopt;
+  const auto [lo, hi] = rng.pick(stretches);
+  const double from = std::min(hi, lo + rng.uniform(8.0, 16.0));
   const double side = rng.chance(0.5) ? 1.0 : -1.0;
-  const double offset = side * (close ? rng.uniform(0.45, 0.7) : rng.uniform(0.0, 0.6));
-  // Back along the route from `from` to the start and 3 m past it (where there is room), offset
-  // to the route's left by `offset`, or less where a door or a corner leaves less room.
+  // Keeping to one side, as people do, leaves the robot the other; `close` passes near the line.
+  const double offset = side * (close ? rng.uniform(0.45, 0.7) : rng.uniform(0.6, 1.0));
+  // Back along the route from `from` to the stretch's start (and 3 m past the walk's start when
+  // the stretch begins there), offset to the route's left by `offset` (right when negative), or
+  // less where a corner leaves less room. The walker then stands aside there.
   const Vec2 d0 = normalized(poly[1] - poly[0]);
-  const double past = std::min(3.0, space.free_run(poly[0], -d0, kWallClearance, 3.0));
+  const double past = lo > 0.0 ? 0.0 : std::min(3.0, space.free_run(poly[0], -d0, kWallClearance, 3.0));
   std::vector<Vec2> dense;
-  for (double s = from; s > -past; s -= 0.5) {
+  for (double s = from; s > lo - past - 1e-9; s -= 0.5) {
     const PolylinePoint at = s >= 0.0 ? point_along(poly, s) : PolylinePoint{poly[0] + d0 * s, d0};
     const Vec2 n = left_normal(at.direction) * (offset >= 0.0 ? 1.0 : -1.0);
     // A little more room than the check below asks, for the straight steps between samples.
@@ -66,9 +98,11 @@ std::optional<PlacedPerson> oncoming(const MapSpace& space, GeneratorRng& rng, c
   p.obstacle.type = ObstacleSpec::Type::moving;
   p.obstacle.radius = kRadius;
   p.obstacle.waypoints = timed(path, v, t0);
-  char line[160];
-  std::snprintf(line, sizeof line, "a pedestrian walks the route toward the robot at %.2f m/s from t = %.1f s, %.2f m %s its line",
-                v, t0, std::fabs(offset), offset >= 0 ? "left of" : "right of");
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "a pedestrian walks the route toward the robot from %.1f to %.1f m along it at %.2f m/s from t = %.1f s, "
+                "up to %.2f m %s its line",
+                from, lo, v, t0, std::fabs(offset), offset >= 0 ? "left of" : "right of");
   p.note = line;
   return p;
 }
@@ -87,7 +121,9 @@ std::optional<PlacedPerson> crossing(const MapSpace& space, GeneratorRng& rng, c
     const bool from_left = rng.chance(0.5);
     const Vec2 a = at.position + n * (from_left ? left : -right), b = at.position + n * (from_left ? -right : left);
     const double v = rng.uniform(0.6, 1.1);
-    const double meet = kStartDelay + s / user_speed + rng.uniform(-4.0, 3.0);
+    // Crosses a few seconds before the robot would get there at the user's pace (the robot is
+    // slower, if anything): ahead of it, not into its side.
+    const double meet = kStartDelay + s / user_speed - rng.uniform(3.0, 8.0);
     const double t0 = std::max(0.0, meet - (from_left ? left : right) / v);
     PlacedPerson p;
     p.obstacle.type = ObstacleSpec::Type::moving;

@@ -21,8 +21,10 @@ struct PlacedPerson {
   std::string note;  ///< for the file's comment
 };
 
-/// A pedestrian in `role` near the route; user_speed (m/s) times the meeting. `close` puts an
-/// oncoming walker 0.45-0.7 m off the route's line (passing close by). Nothing when the map
+/// A pedestrian in `role` near the route; user_speed (m/s) times the meeting. An oncoming walker
+/// walks a stretch of the route at least 2 m wide (room to pass each other), 0.6-1.0 m to one
+/// side of its line (less where a corner leaves less room), and then stands aside; `close` puts
+/// them 0.45-0.7 m off the line (passing close by). Nothing when the map
 /// leaves no room for that role here.
 std::optional<PlacedPerson> place_person(const MapSpace& space, GeneratorRng& rng, const SampledRoute& route,
                                          PersonRole role, double user_speed, bool close = false);
