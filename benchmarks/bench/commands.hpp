@@ -15,5 +15,6 @@ int run_suite(const std::vector<std::string>& paths, const std::string& out_dir,
               const std::vector<std::string>& controllers, int seeds = 1, const std::string& shard = "");
 void add_map_from_log_command(CLI::App& app, int* exit_code);
 void add_merge_command(CLI::App& app, int* exit_code);
+void add_generate_command(CLI::App& app, int* exit_code);
 
 }  // namespace walkmate::bench

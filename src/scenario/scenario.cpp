@@ -1,6 +1,7 @@
 #include "walkmate/scenario/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -270,6 +271,14 @@ Scenario read_scenario(const yaml::Fields& f, const std::string& path, yaml::Pro
   problems.check([&] {
     s.name = f.text("name");
     if (s.name.empty()) f.fail("name", "", "must not be empty");
+  });
+  problems.check([&] {
+    s.kind = f.text("kind", "");
+    for (const char c : s.kind) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
+        f.fail("kind", s.kind, "a kind is one word of letters, digits, '_' and '-' (e.g. pushed_obstacles)");
+      }
+    }
   });
   problems.check([&] {
     s.map = f.text("map");
