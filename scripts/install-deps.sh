@@ -11,6 +11,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # sanitizer and libFuzzer builds (reliability checks)
+  librsvg2-bin fonts-dejavu-core  # rsvg-convert: the session summary's picture rendered in a test
 )
 
 missing=()

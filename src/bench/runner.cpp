@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "bench/session_truth.hpp"
 #include "walkmate/bench/svg.hpp"
 #include "walkmate/core/error.hpp"
 #include "walkmate/session/recording_controller.hpp"
@@ -57,6 +58,7 @@ ScenarioResult run_with(const Scenario& s, const sim::Simulation& simulation, co
     // The therapist's session summary sees every cycle the controller sees.
     session::SessionRecorder recorder;
     if (!picture_path.empty()) recorder.configure(session::SessionConfig{}, &simulation.prior_map());
+    recorder.set_info(session_info(s));
     session::RecordingController recorded(*c, recorder);
     const sim::RunLog log = simulation.run(recorded);  // each run starts from the loaded world
     RunMetrics m = compute_metrics(s, log, simulation.config());
@@ -65,8 +67,9 @@ ScenarioResult run_with(const Scenario& s, const sim::Simulation& simulation, co
       write_run_svg(picture_path, simulation, log, m, s.name + " (" + controller_name + ")");
       // <picture>.svg -> <picture>.session.json and <picture>.session.svg, next to it.
       const std::string stem = picture_path.substr(0, picture_path.size() - 4);
-      recorder.write_json(stem + ".session.json");
-      recorder.write_svg(stem + ".session.svg", s.name + " (" + controller_name + ")");
+      const session::SessionTruth truth = session_truth(simulation, log, m);
+      recorder.write_json(stem + ".session.json", &truth);
+      recorder.write_svg(stem + ".session.svg", s.name + " (" + controller_name + ")", &truth);
       if (picture_file) r.picture = *picture_file;
     }
     r.metrics = std::move(m);

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "session/strings.hpp"
+#include "walkmate/clearance/footprint.hpp"
+
 namespace walkmate::session {
 
 namespace {
@@ -20,6 +23,10 @@ bool non_negative(double v) {
   return std::isfinite(v) && v >= 0.0;
 }
 }  // namespace
+
+std::vector<Vec2> default_footprint() {
+  return pepper_shell_polygon();
+}
 
 std::string SessionConfig::check() const {
   if (!positive(moving_speed_mps)) return fail("moving_speed_mps", moving_speed_mps, "must be > 0");
@@ -39,6 +46,15 @@ std::string SessionConfig::check() const {
   if (!positive(path_period_s)) return fail("path_period_s", path_period_s, "must be > 0");
   if (path_capacity < 16) return fail("path_capacity", path_capacity, "must be >= 16");
   if (episode_capacity < 1) return fail("episode_capacity", episode_capacity, "must be >= 1");
+  if (!non_negative(obstacle_near_m)) return fail("obstacle_near_m", obstacle_near_m, "must be >= 0");
+  if (obstacle_capacity < 16) return fail("obstacle_capacity", obstacle_capacity, "must be >= 16");
+  if (!footprint.empty() && footprint.size() < 3) return fail("footprint", footprint.size(), "must have at least 3 vertices");
+  for (const Vec2& v : footprint) {
+    if (!is_finite(v)) return fail("footprint", "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ")", "vertices must be finite");
+  }
+  if (!text::find_language(language)) {
+    return fail("language", "\"" + language + "\"", ("must be one of: " + text::language_codes()).c_str());
+  }
   return {};
 }
 

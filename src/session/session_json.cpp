@@ -15,6 +15,11 @@ json num(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
+json sighting(const ObstacleSighting& o) {
+  if (!o.known) return nullptr;
+  return {{"x_m", num(o.position.x)}, {"y_m", num(o.position.y)}, {"clearance_m", num(o.clearance_m)}};
+}
+
 json status_table(const std::vector<StatusTime>& v) {
   json j = json::object();
   for (const StatusTime& s : v) j[s.name] = {{"code", s.code}, {"count", s.episodes}, {"time_s", num(s.seconds)}};
@@ -22,10 +27,15 @@ json status_table(const std::vector<StatusTime>& v) {
 }
 }  // namespace
 
-std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
+std::string session_json_text(const SessionSummary& s, const SessionConfig& c, const SessionTruth* truth) {
   json j;
   j["format"] = "walkmate.session";
   j["version"] = 1;
+  j["date"] = s.info.date.empty() ? json(nullptr) : json(s.info.date);
+  j["patient_id"] = s.info.patient_id;
+  j["profile_id"] = s.info.profile_id;
+  j["mode"] = to_string(s.info.mode);
+  j["language"] = c.language;
   j["session_time_s"] = num(s.session_time_s);
   j["walking_time_s"] = num(s.walking_time_s);
   j["distance_m"] = num(s.distance_m);
@@ -60,15 +70,33 @@ std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
                          {"x_m", num(e.position.x)},
                          {"y_m", num(e.position.y)},
                          {"min_compliance", num(e.min_compliance)},
-                         {"reason", to_string(e.reason)}});
+                         {"reason", to_string(e.reason)},
+                         {"obstacle", sighting(e.obstacle)}});
   j["takeovers"] = {{"count", s.takeovers},
                     {"time_s", num(s.takeover_time_s)},
                     {"mean_compliance", num(s.mean_compliance)},
                     {"episodes", takeovers}};
+  const double session = s.session_time_s > 0.0 ? s.session_time_s : 1.0;
+  j["steering"] = {{"time_s", num(s.takeover_time_s)},
+                   {"share_of_session", num(s.takeover_time_s / session)},
+                   {"strong_time_s", num(s.strong_steering_time_s)},
+                   {"strongest_robot_share", num(s.takeovers > 0 ? 1.0 - s.min_takeover_compliance : 0.0)},
+                   {"mean_robot_share", num(1.0 - s.mean_compliance)}};
 
   j["statuses"] = status_table(s.statuses);
   j["safety_stops"] = status_table(s.safety_stops);
   j["fault_stops"] = status_table(s.fault_stops);
+  json episodes = json::array();
+  for (const StatusEpisode& e : s.status_episodes)
+    episodes.push_back({{"status", to_string(e.status)},
+                        {"code", static_cast<int>(e.status)},
+                        {"kind", stage_of(e.status) == 2 ? "safety" : "fault"},
+                        {"start_s", num(e.start_s)},
+                        {"duration_s", num(e.duration_s)},
+                        {"x_m", num(e.position.x)},
+                        {"y_m", num(e.position.y)},
+                        {"obstacle", sighting(e.obstacle)}});
+  j["robot_stops"] = episodes;
   j["thermal"] = {
       {"thermal_stops", s.thermal_stops},
       {"thermal_stop_s", num(s.thermal_stop_s)},
@@ -78,17 +106,33 @@ std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
       {"warning_s", num(s.thermal_warning_s)},
       {"ask_less_load_s", num(s.ask_less_load_s)},
       {"max_knee_temperature_c", s.knee_temperature_known ? num(s.max_knee_temperature_c) : json(nullptr)},
-      {"max_knee_temperature_t_s", s.knee_temperature_known ? num(s.max_knee_temperature_t_s) : json(nullptr)}};
+      {"max_knee_temperature_t_s", s.knee_temperature_known ? num(s.max_knee_temperature_t_s) : json(nullptr)},
+      {"knee_temperature_limit_c", num(s.info.knee_temperature_limit_c)}};
   j["min_clearance"] = s.clearance_known ? json{{"clearance_m", num(s.min_clearance_m)},
                                                 {"t_s", num(s.min_clearance_t_s)},
                                                 {"x_m", num(s.min_clearance_position.x)},
-                                                {"y_m", num(s.min_clearance_position.y)}}
+                                                {"y_m", num(s.min_clearance_position.y)},
+                                                {"source", "robot_estimate"}}
                                          : json(nullptr);
+  json near = json::array();
+  for (const Vec2& p : s.obstacles_near) near.push_back({num(p.x), num(p.y)});
+  j["obstacles_near"] = {{"within_m", num(c.obstacle_near_m)}, {"columns", {"x_m", "y_m"}}, {"points", near}};
+  json person = json::array();
+  for (const PathPoint& p : s.path) {
+    if (p.person_known) person.push_back({num(p.t), num(p.person.x), num(p.person.y)});
+  }
+  j["person"] = {{"tracked_s", num(s.person_tracked_s)}, {"columns", {"t_s", "x_m", "y_m"}}, {"points", person}};
+  j["truth"] = truth ? json{{"source", "simulator"},
+                            {"min_clearance_m", num(truth->min_clearance_m)},
+                            {"obstacles", truth->obstacles.size()},
+                            {"people", truth->people_paths.size()}}
+                     : json(nullptr);
   json points = json::array();
   for (const PathPoint& p : s.path)
-    points.push_back({num(p.t), num(p.position.x), num(p.position.y), num(p.compliance)});
-  j["path"] = {
-      {"spacing_m", num(s.path_spacing_m)}, {"columns", {"t_s", "x_m", "y_m", "compliance"}}, {"points", points}};
+    points.push_back({num(p.t), num(p.position.x), num(p.position.y), num(p.compliance), num(p.robot_steering)});
+  j["path"] = {{"spacing_m", num(s.path_spacing_m)},
+               {"columns", {"t_s", "x_m", "y_m", "compliance", "robot_steering"}},
+               {"points", points}};
   j["cycles"] = s.cycles;
   j["pauses"] = s.pauses;
   j["dropped_episodes"] = s.dropped_episodes;
@@ -101,7 +145,9 @@ std::string session_json_text(const SessionSummary& s, const SessionConfig& c) {
                  {"takeover_compliance", c.takeover_compliance},
                  {"takeover_toward_mps", c.takeover_toward_mps},
                  {"takeover_deviation_mps", c.takeover_deviation_mps},
-                 {"takeover_deviation_radps", c.takeover_deviation_radps}};
+                 {"takeover_deviation_radps", c.takeover_deviation_radps},
+                 {"obstacle_near_m", c.obstacle_near_m},
+                 {"language", c.language}};
   return j.dump(2) + "\n";
 }
 

@@ -1,5 +1,6 @@
 #include "walkmate/session/session_recorder.hpp"
 
+#include <ctime>
 #include <optional>
 
 #include "core/atomic_file.hpp"
@@ -12,8 +13,20 @@ namespace walkmate::session {
 struct SessionRecorder::Impl {
   SessionState state;
   std::optional<OccupancyGrid> map;  // only for the picture
+  SessionInfo info;
+  std::time_t first_cycle = 0;  // wall clock of the session's first cycle (0: none yet)
   bool configured = false;
 };
+
+namespace {
+std::string iso_date(std::time_t t) {
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
+}  // namespace
 
 SessionRecorder::SessionRecorder() : impl_(std::make_unique<Impl>()) {}
 SessionRecorder::~SessionRecorder() = default;
@@ -40,7 +53,14 @@ const SessionConfig& SessionRecorder::config() const {
 }
 
 void SessionRecorder::reset() noexcept {
-  if (impl_) impl_->state.reset();
+  if (!impl_) return;
+  impl_->state.reset();
+  impl_->first_cycle = 0;
+}
+
+void SessionRecorder::set_info(const SessionInfo& info) {
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  impl_->info = info;
 }
 
 void SessionRecorder::record(const StepInput& in, const StepOutput& out) noexcept {
@@ -49,6 +69,7 @@ void SessionRecorder::record(const StepInput& in, const StepOutput& out) noexcep
 
 void SessionRecorder::record(const StepInput& in, const StepOutput& out, const intent::IntentOutput* intent) noexcept {
   if (!configured()) return;
+  if (impl_->first_cycle == 0) impl_->first_cycle = std::time(nullptr);
   impl_->state.record(in, out, intent);
 }
 
@@ -56,17 +77,19 @@ SessionSummary SessionRecorder::summary() const {
   if (!configured()) return SessionSummary{};
   SessionState closed = impl_->state;  // the live session keeps its open episodes
   closed.finish();
-  return closed.to_summary();
+  SessionSummary s = closed.to_summary();
+  s.info = impl_->info;
+  if (s.info.date.empty() && impl_->first_cycle != 0) s.info.date = iso_date(impl_->first_cycle);
+  return s;
 }
 
-void SessionRecorder::write_json(const std::string& path) const {
-  const SessionConfig c = configured() ? impl_->state.config : SessionConfig{};
-  core::write_file_atomically(path, session_json_text(summary(), c));
+void SessionRecorder::write_json(const std::string& path, const SessionTruth* truth) const {
+  core::write_file_atomically(path, session_json_text(summary(), config(), truth));
 }
 
-void SessionRecorder::write_svg(const std::string& path, const std::string& title) const {
+void SessionRecorder::write_svg(const std::string& path, const std::string& title, const SessionTruth* truth) const {
   const OccupancyGrid* map = configured() && impl_->map ? &*impl_->map : nullptr;
-  core::write_file_atomically(path, session_svg_text(summary(), map, title));
+  core::write_file_atomically(path, session_svg_text(summary(), config(), map, title, truth));
 }
 
 }  // namespace walkmate::session

@@ -22,25 +22,34 @@ void SessionState::configure(const SessionConfig& c) {
   path_buf.assign(c.path_capacity, PathPoint{});
   stop_buf.assign(c.episode_capacity, StopEpisode{});
   takeover_buf.assign(c.episode_capacity, TakeoverEpisode{});
+  status_buf.assign(c.episode_capacity, StatusEpisode{});
+  obstacle_buf.assign(c.obstacle_capacity, Vec2{});
+  footprint = c.footprint.empty() ? default_footprint() : c.footprint;
   reset();
 }
 
 void SessionState::reset() noexcept {
   // Everything but the configuration and the buffers' storage.
-  const SessionConfig c = config;
   std::vector<PathPoint> p = std::move(path_buf);
   std::vector<StopEpisode> s = std::move(stop_buf);
   std::vector<TakeoverEpisode> t = std::move(takeover_buf);
+  std::vector<StatusEpisode> f = std::move(status_buf);
+  std::vector<Vec2> o = std::move(obstacle_buf);
+  std::vector<Vec2> shape = std::move(footprint);
+  SessionConfig c = std::move(config);  // moved: a copy would allocate
   *this = SessionState{};
-  config = c;
+  config = std::move(c);
   path_buf = std::move(p);
   stop_buf = std::move(s);
   takeover_buf = std::move(t);
-  spacing = c.path_spacing_m;
-  period = c.path_period_s;
-  push.set_gap(c.merge_gap_s);
-  takeover.set_gap(c.merge_gap_s);
-  warning.set_gap(c.merge_gap_s);
+  status_buf = std::move(f);
+  obstacle_buf = std::move(o);
+  footprint = std::move(shape);
+  spacing = config.path_spacing_m;
+  period = config.path_period_s;
+  push.set_gap(config.merge_gap_s);
+  takeover.set_gap(config.merge_gap_s);
+  warning.set_gap(config.merge_gap_s);
 }
 
 void SessionState::add_path_point(double t, Vec2 p) noexcept {
@@ -56,8 +65,75 @@ void SessionState::add_path_point(double t, Vec2 p) noexcept {
     period *= 2.0;
     if (path_n == path_buf.size()) return;  // capacity too small to thin (cannot happen: >= 16)
   }
-  path_buf[path_n++] = PathPoint{t, p, pending_compliance};
+  path_buf[path_n++] = PathPoint{t, p, pending_compliance, pending_steering, person_known, person};
   pending_compliance = 1.0;
+  pending_steering = 0.0;
+}
+
+void SessionState::add_obstacle_point(Vec2 p) noexcept {
+  if (obstacle_buf.empty()) return;
+  if (obstacle_n == obstacle_buf.size()) {
+    // Full: every second point, as the path does; the places stay, only denser than needed.
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < obstacle_n; i += 2) obstacle_buf[k++] = obstacle_buf[i];
+    obstacle_n = k;
+  }
+  obstacle_buf[obstacle_n++] = p;
+}
+
+void SessionState::sight_obstacle(const StepOutput& out) noexcept {
+  sighting = ObstacleSighting{};
+  // Input and setup faults carry no measurement; beyond 4 m is "nothing near" (the clearance
+  // queries' range), and the non-assisted loop reports no obstacle at all.
+  const int stage = stage_of(out.status);
+  const double d = out.clearance_m;
+  const double n = norm(out.obstacle_direction);
+  if (!have_pose || stage == 1 || stage == 6 || !std::isfinite(d) || d > 4.0 || !(n > 0.5)) return;
+  const Vec2 dir = out.obstacle_direction * (1.0 / n);
+  // The footprint's point facing the obstacle: its support vertex along the direction (the
+  // middle of an edge when the direction is that edge's normal).
+  double reach = -1e9;
+  for (const Vec2& v : footprint) reach = std::max(reach, dot(v, dir));
+  Vec2 edge{};
+  int count = 0;
+  for (const Vec2& v : footprint) {
+    if (dot(v, dir) >= reach - 0.01) {
+      edge = edge + v;
+      ++count;
+    }
+  }
+  edge = edge * (1.0 / count);
+  const Vec2 in_base = edge + dir * std::max(0.0, d);
+  sighting.known = true;
+  sighting.position = pose_full.transform(in_base);
+  sighting.clearance_m = std::max(0.0, d);
+}
+
+void SessionState::record_status(const StepOutput& out, double t0, double t1) noexcept {
+  const std::size_t slot = status_slot(out.status);
+  status_s[slot] += t1 - t0;
+  // A status that flickers (a stop that releases for a cycle or two) is one episode, not dozens:
+  // an entry counts when the status was away for at least merge_gap_s.
+  const bool entry =
+      slot != last_slot && (status_entries[slot] == 0 || t0 - status_last_end[slot] >= config.merge_gap_s);
+  if (entry) ++status_entries[slot];
+  status_last_end[slot] = t1;
+  last_slot = slot;
+  if (is_ok(out.status)) return;
+  // Fault and safety stops keep when, how long, where and (for safety) what was nearest.
+  if (entry) {
+    if (status_ep_n < status_buf.size()) {
+      status_buf[status_ep_n++] = StatusEpisode{out.status, t0, 0.0, pose, sighting};
+      status_ep_of[slot] = status_ep_n;
+    } else {
+      status_ep_of[slot] = 0;
+      ++dropped;
+    }
+  }
+  if (status_ep_of[slot] == 0) return;
+  StatusEpisode& e = status_buf[status_ep_of[slot] - 1];
+  e.duration_s = t1 - e.start_s;
+  if (sighting.known && (!e.obstacle.known || sighting.clearance_m < e.obstacle.clearance_m)) e.obstacle = sighting;
 }
 
 void SessionState::end_stop(double end) noexcept {
@@ -113,7 +189,8 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
   const bool had_pose = have_pose;
   if (in.map_T_base.received() && is_finite(in.map_T_base.value)) {
     prev_pose = pose;
-    pose = in.map_T_base.value.position();
+    pose_full = in.map_T_base.value;
+    pose = pose_full.position();
     have_pose = true;
   }
 
@@ -158,6 +235,11 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
     f_hist[std::min<std::size_t>(kPushBins - 1, static_cast<std::size_t>(f))] += dt;
   }
 
+  sight_obstacle(out);
+  person_known = out.followed_person.tracking && is_finite(out.followed_person.position);
+  person = person_known ? out.followed_person.position : Vec2{};
+  if (person_known) person_tracked += dt;
+
   // --- takeovers ------------------------------------------------------------------------------
   const double rc = std::isfinite(out.compliance) ? std::clamp(out.compliance, 0.0, 1.0) : 0.0;
   compliance_time += rc * dt;
@@ -173,6 +255,11 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
       pushing && obstacle_shaped(out.active_constraint) &&
       (diff.speed() > config.takeover_deviation_mps || std::fabs(diff.omega) > config.takeover_deviation_radps);
   const bool taken = safety || low || deviates;
+  if (taken) {
+    const double changed = std::min(1.0, diff.speed() / std::max(out.intent.speed(), config.takeover_deviation_mps));
+    const double share = safety ? 1.0 : std::max(low ? 1.0 - rc : 0.0, deviates ? changed : 0.0);
+    pending_steering = std::max(pending_steering, share);
+  }
   switch (takeover.update(taken, t0, t1)) {
     case Episode::Edge::started:
       ++takeovers;
@@ -181,7 +268,7 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
         const TakeoverReason why = safety ? TakeoverReason::safety_status
                                    : low  ? TakeoverReason::low_compliance
                                           : TakeoverReason::deviation;
-        takeover_buf[takeover_n++] = TakeoverEpisode{t0, 0.0, pose, rc, why};
+        takeover_buf[takeover_n++] = TakeoverEpisode{t0, 0.0, pose, rc, why, sighting};
       } else {
         ++dropped;
       }
@@ -196,19 +283,15 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
   }
   if (taken && takeover_kept) {
     TakeoverEpisode& e = takeover_buf[takeover_n - 1];
+    // The obstacle it steered round: where it was when the robot steered hardest.
+    if (sighting.known && (rc < e.min_compliance || !e.obstacle.known)) e.obstacle = sighting;
     e.min_compliance = std::min(e.min_compliance, rc);
   }
+  if (taken) min_takeover_rc = std::min(min_takeover_rc, rc);
+  if (low) strong_steering_time += dt;
 
   // --- statuses -------------------------------------------------------------------------------
-  const std::size_t slot = status_slot(out.status);
-  status_s[slot] += dt;
-  // A status that flickers (a stop that releases for a cycle or two) is one episode, not dozens:
-  // an entry counts when the status was away for at least merge_gap_s.
-  if (slot != last_slot && (status_entries[slot] == 0 || t0 - status_last_end[slot] >= config.merge_gap_s)) {
-    ++status_entries[slot];
-  }
-  status_last_end[slot] = t1;
-  last_slot = slot;
+  record_status(out, t0, t1);
 
   // --- heat -----------------------------------------------------------------------------------
   auto heat = [&](double c) {
@@ -256,7 +339,10 @@ void SessionState::record(const StepInput& in, const StepOutput& out, const inte
       add_path_point(t1, pose);
     } else {
       const PathPoint& last = path_buf[path_n - 1];
-      if (norm(pose - last.position) >= spacing || t1 - last.t >= period) add_path_point(t1, pose);
+      if (norm(pose - last.position) >= spacing || t1 - last.t >= period) {
+        add_path_point(t1, pose);
+        if (sighting.known && sighting.clearance_m <= config.obstacle_near_m) add_obstacle_point(sighting.position);
+      }
     }
   }
 }

@@ -42,6 +42,7 @@ struct SessionState {
   double distance = 0.0, walking_time = 0.0, max_speed = 0.0;
   bool have_pose = false;
   Vec2 pose{}, prev_pose{};
+  Pose2 pose_full{};
   bool has_moved = false;    // moved since the start or the last stop
   bool still = true;         // below the moving speed now
   double still_since = 0.0;  // session time the current still period began
@@ -67,12 +68,17 @@ struct SessionState {
   std::size_t takeover_n = 0;
   bool takeover_kept = false;  // the open episode has a slot in takeover_buf
   std::size_t dropped = 0;
+  double strong_steering_time = 0.0;
+  double min_takeover_rc = 1.0;
 
   // --- statuses and heat ----------------------------------------------------------------------
   std::array<double, kStatusSlots> status_s{};
   std::array<int, kStatusSlots> status_entries{};      // episodes, merged like pushes (merge_gap_s)
   std::array<double, kStatusSlots> status_last_end{};  // end of each status's last cycle
   std::size_t last_slot = kStatusSlots;                // none yet
+  std::vector<StatusEpisode> status_buf;               // negative statuses: fault and safety stops
+  std::size_t status_ep_n = 0;
+  std::array<std::size_t, kStatusSlots> status_ep_of{};  // 1 + index of each status's last episode, 0: none kept
   Episode warning;
   int warnings = 0;
   double warning_time = 0.0, less_load_time = 0.0;
@@ -84,14 +90,27 @@ struct SessionState {
   double clearance_min = 0.0, clearance_t = 0.0;
   Vec2 clearance_pos{};
 
+  // --- what was around ------------------------------------------------------------------------
+  std::vector<Vec2> footprint;  // config.footprint, or Pepper's shell when that is empty
+  ObstacleSighting sighting;  // this cycle's nearest obstacle (the robot's estimate)
+  std::vector<Vec2> obstacle_buf;
+  std::size_t obstacle_n = 0;
+  bool person_known = false;  // follow mode: this cycle's tracked person
+  Vec2 person{};
+  double person_tracked = 0.0;
+
   // --- path -----------------------------------------------------------------------------------
   std::vector<PathPoint> path_buf;
   std::size_t path_n = 0;
   double spacing = 0.1, period = 1.0;
   double pending_compliance = 1.0;  // lowest R_c since the last kept point
+  double pending_steering = 0.0;    // largest robot share since the last kept point
 
  private:
   void add_path_point(double t, Vec2 p) noexcept;
+  void add_obstacle_point(Vec2 p) noexcept;
+  void sight_obstacle(const StepOutput& out) noexcept;
+  void record_status(const StepOutput& out, double t0, double t1) noexcept;
   void end_stop(double end) noexcept;
 };
 

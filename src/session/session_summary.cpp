@@ -9,6 +9,18 @@
 
 namespace walkmate::session {
 
+const char* to_string(SessionMode m) noexcept {
+  switch (m) {
+    case SessionMode::assisted:
+      return "assisted";
+    case SessionMode::non_assisted:
+      return "non_assisted";
+    case SessionMode::follow:
+      return "follow";
+  }
+  return "unknown";
+}
+
 const char* to_string(TakeoverReason r) noexcept {
   switch (r) {
     case TakeoverReason::low_compliance:
@@ -61,6 +73,11 @@ SessionSummary SessionState::to_summary() const {
   s.takeovers = takeovers;
   s.takeover_time_s = takeover_time;
   s.mean_compliance = session_time > 0.0 ? compliance_time / session_time : 1.0;
+  s.strong_steering_time_s = strong_steering_time;
+  s.min_takeover_compliance = min_takeover_rc;
+  s.status_episodes.assign(status_buf.begin(), status_buf.begin() + static_cast<std::ptrdiff_t>(status_ep_n));
+  s.obstacles_near.assign(obstacle_buf.begin(), obstacle_buf.begin() + static_cast<std::ptrdiff_t>(obstacle_n));
+  s.person_tracked_s = person_tracked;
   s.takeover_episodes.assign(takeover_buf.begin(), takeover_buf.begin() + static_cast<std::ptrdiff_t>(takeover_n));
   s.stop_episodes.assign(stop_buf.begin(), stop_buf.begin() + static_cast<std::ptrdiff_t>(stop_n));
 

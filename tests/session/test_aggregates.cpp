@@ -303,7 +303,8 @@ TEST(SessionAggregates, EpisodesBeyondCapacityAreCountedNotKept) {
   EXPECT_EQ(s.stops, 5);
   EXPECT_EQ(s.takeover_episodes.size(), 2u);
   EXPECT_EQ(s.stop_episodes.size(), 2u);
-  EXPECT_EQ(s.dropped_episodes, 6u);
+  EXPECT_EQ(s.status_episodes.size(), 2u);  // the bumper stops' places, like the others
+  EXPECT_EQ(s.dropped_episodes, 9u);
   ASSERT_EQ(s.safety_stops.size(), 1u);
   EXPECT_EQ(s.safety_stops[0].episodes, 5);
   EXPECT_NEAR(s.safety_stops[0].seconds, 10.0, 1e-9);

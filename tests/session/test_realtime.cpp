@@ -54,6 +54,8 @@ class PatternController final : public Controller {
     out.active_constraint = k % 2 ? ActiveConstraint::none : ActiveConstraint::acceleration;
     out.clearance_m =
         k % 1000 == 3 ? std::numeric_limits<double>::quiet_NaN() : 0.3 + 0.001 * static_cast<double>(k % 97);
+    out.followed_person.tracking = k % 400 < 300;  // the follow-mode person, tracked and lost
+    out.followed_person.position = Vec2{0.01 * static_cast<double>(k), 1.0};
     ++steps;
     return out.status;
   }
@@ -67,8 +69,14 @@ TEST(SessionRealtime, RecordNeverAllocates) {
   SessionConfig c;
   c.path_capacity = 64;    // small, so the path thins itself many times
   c.episode_capacity = 8;  // small, so episodes overflow
+  c.obstacle_capacity = 16;  // small, so the obstacles seen thin themselves too
+  c.footprint = {{0.2, -0.2}, {0.2, 0.2}, {-0.2, 0.2}, {-0.2, -0.2}};
   SessionRecorder rec;
   rec.configure(c);
+  SessionInfo info;
+  info.patient_id = "a patient id longer than any short-string buffer";
+  info.mode = SessionMode::follow;
+  rec.set_info(info);
   PatternController inner;
   RecordingController wrapped(inner, rec);
   intent::IntentOutput io;
@@ -107,6 +115,17 @@ TEST(SessionRealtime, RecordNeverAllocates) {
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(inner.steps, 0);
+  // The new buffers were exercised: full, thinned, kept.
+  for (long k = 1; k < 3000; ++k) {
+    in.now = 0.02 * static_cast<double>(k);
+    in.map_T_base = stamped(in.now, Pose2{0.006 * static_cast<double>(k), 0.0, 0.0});
+    wrapped.step(in, out);
+  }
+  const SessionSummary s = rec.summary();
+  EXPECT_GT(s.obstacles_near.size(), 4u);
+  EXPECT_LE(s.obstacles_near.size(), 16u);
+  EXPECT_EQ(s.status_episodes.size(), 8u);
+  EXPECT_GT(s.person_tracked_s, 0.0);
   // The counter itself works.
   g_counting = true;
   int* probe = new int(1);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sequence.hpp"
+#include "svg_words.hpp"
 #include "walkmate/session/session_report.hpp"
 
 using namespace walkmate;
@@ -90,6 +91,31 @@ TEST(SessionJson, RoundTripGivesBackEveryFigure) {
   ASSERT_EQ(pts.size(), s.path.size());
   EXPECT_DOUBLE_EQ(pts.back().at(1).get<double>(), s.path.back().position.x);
   EXPECT_EQ(j.at("path").at("columns").at(3), "compliance");
+  EXPECT_EQ(j.at("path").at("columns").at(4), "robot_steering");
+  // Who and when: the date of the first cycle (none was given), the mode's default.
+  const std::string date = j.at("date").get<std::string>();
+  ASSERT_EQ(date.size(), 20u) << date;
+  EXPECT_EQ(date[10], 'T');
+  EXPECT_EQ(date[19], 'Z');
+  EXPECT_EQ(j.at("mode"), "assisted");
+  EXPECT_EQ(j.at("language"), "en");
+  // What it steered round: ahead-left of the robot, 0.35 m beyond the footprint's edge facing it
+  // (Pepper's shell reaches about 0.25 m that way).
+  const auto& obstacle = tk.at("episodes").at(0).at("obstacle");
+  const double x0 = s.takeover_episodes.at(0).position.x;
+  EXPECT_NEAR(obstacle.at("x_m").get<double>(), x0 + 0.6 * 0.6, 0.05);
+  EXPECT_NEAR(obstacle.at("y_m").get<double>(), 0.8 * 0.6, 0.05);
+  EXPECT_DOUBLE_EQ(obstacle.at("clearance_m").get<double>(), 0.35);
+  // The safety stop: when, how long, where.
+  const auto& stop = j.at("robot_stops").at(0);
+  EXPECT_EQ(stop.at("status"), "obstacle_too_close");
+  EXPECT_EQ(stop.at("kind"), "safety");
+  EXPECT_DOUBLE_EQ(stop.at("start_s").get<double>(), 5.0);
+  EXPECT_NEAR(stop.at("duration_s").get<double>(), 3.0, 1e-9);
+  EXPECT_EQ(j.at("min_clearance").at("source"), "robot_estimate");
+  EXPECT_TRUE(j.at("truth").is_null());  // no simulator: only the robot's estimate
+  EXPECT_GT(j.at("steering").at("time_s").get<double>(), 3.9);
+  EXPECT_NEAR(j.at("steering").at("strongest_robot_share").get<double>(), 0.75, 1e-9);
   // Every figure at the top level names its unit.
   for (const auto& [key, value] : j.items()) {
     if (value.is_number_float()) {
@@ -173,12 +199,22 @@ TEST(SessionSvg, DrawsMapPathTakeoversStopsAndHeadlines) {
   EXPECT_NE(svg.find("Corridor walk &lt;test&gt;"), std::string::npos);
   EXPECT_NE(svg.find("fill='#7a7a7a' points="), std::string::npos);  // walls drawn
   EXPECT_NE(svg.find("<polyline"), std::string::npos);
-  EXPECT_NE(svg.find("takeover 1: low_compliance"), std::string::npos);
-  EXPECT_EQ(svg.find("takeover 2:"), std::string::npos);
-  EXPECT_NE(svg.find("<title>stop 3 s"), std::string::npos);
-  EXPECT_NE(svg.find("Distance walked"), std::string::npos);
-  EXPECT_NE(svg.find("Takeovers 1"), std::string::npos);
-  // R_c 0.25 is drawn orange-red (tenths: 0.3), full compliance green.
+  const std::string words = walkmate::session::test::svg_words(svg);
+  EXPECT_NE(words.find("1: at 0:04 the robot helped steer for 4 s, at most 75 % of the steering"), std::string::npos)
+      << words;
+  EXPECT_EQ(words.find("2: at"), std::string::npos);
+  EXPECT_NE(words.find("stood still for 3 s at 0:05"), std::string::npos) << words;
+  EXPECT_NE(words.find("Walked 1.9 m in 7 s (the session lasted 10 s)"), std::string::npos) << words;
+  EXPECT_NE(words.find("The robot helped steer once, for 4 s"), std::string::npos) << words;
+  EXPECT_NE(words.find("The robot stopped once because something was too close in its way (3 s)."), std::string::npos)
+      << words;
+  EXPECT_NE(words.find("at 0:05 the robot stopped for 3 s because something was too close in its way"),
+            std::string::npos)
+      << words;
+  EXPECT_EQ(words.find("R_c"), std::string::npos) << words;
+  EXPECT_EQ(words.find("obstacle_too_close"), std::string::npos) << words;
+  // The robot steering at 75 % (the person's share 0.25, tenths: 0.3) is drawn orange-red; the
+  // rest of the walk, where it did not steer, green.
   EXPECT_NE(svg.find("stroke='#e66c20'"), std::string::npos);
   EXPECT_NE(svg.find("stroke='#00b420'"), std::string::npos);
 }

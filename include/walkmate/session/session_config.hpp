@@ -3,8 +3,14 @@
 // how much the recorder keeps. The defaults follow the study's trial (0.35 m/s limit, 50 Hz).
 #include <cstddef>
 #include <string>
+#include <vector>
+
+#include "walkmate/core/geometry.hpp"
 
 namespace walkmate::session {
+
+/// Pepper's shell, the same polygon the clearance module measures from.
+std::vector<Vec2> default_footprint();
 
 struct SessionConfig {
   // --- walking and stops ----------------------------------------------------------------------
@@ -48,8 +54,23 @@ struct SessionConfig {
   /// Path points kept. Default: 2 hours at Pepper's 0.55 m/s cap (5.5 + 1 points/s). When full,
   /// every second point is dropped and the spacing doubles, so a longer session still fits.
   std::size_t path_capacity = 47000;
-  /// Takeover and stop episodes whose places are kept (all are counted).
+  /// Takeover, stop and fault/safety episodes whose places are kept (all are counted).
   std::size_t episode_capacity = 1000;
+
+  // --- what was around (the picture's obstacles) ------------------------------------------------
+  /// The nearest obstacle is kept with the path while the footprint's clearance is below this
+  /// (m): 1 m is where R_c starts to cut in (method.md eq. 5) ...
+  double obstacle_near_m = 1.0;
+  /// ... up to this many points (thinned to every second one when full).
+  std::size_t obstacle_capacity = 20000;
+  /// The robot's footprint (base frame, convex, counter-clockwise): the obstacle lies at the
+  /// reported clearance beyond the footprint's edge. Empty (the default): default_footprint().
+  std::vector<Vec2> footprint;
+
+  // --- the words -------------------------------------------------------------------------------
+  /// The summary's language (ISO 639-1). "en" by default; a language needs a strings table
+  /// (src/session/strings_<code>.cpp).
+  std::string language = "en";
 
   /// Empty string when valid, else "session.<key> = <value>: <rule>".
   std::string check() const;

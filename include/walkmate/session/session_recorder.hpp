@@ -10,6 +10,7 @@
 #include "walkmate/intent/intent_estimator.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
 #include "walkmate/session/session_config.hpp"
+#include "walkmate/session/session_report.hpp"
 #include "walkmate/session/session_summary.hpp"
 
 namespace walkmate::session {
@@ -27,8 +28,11 @@ class SessionRecorder {
   void configure(const SessionConfig& config, const OccupancyGrid* map = nullptr);
   bool configured() const noexcept;
   const SessionConfig& config() const;
-  /// Starts a new, empty session with the same configuration and map. Never allocates.
+  /// Starts a new, empty session with the same configuration, map and info. Never allocates.
   void reset() noexcept;
+  /// Who walks, the date, the mode and the knee's limit (SessionInfo). Before or after the
+  /// session, outside the control loop (it allocates); kept across reset().
+  void set_info(const SessionInfo& info);
 
   /// One control cycle: what the controller was given and what it answered. Cycles must come
   /// in time order (a cycle whose time does not increase is ignored). Never allocates or
@@ -41,9 +45,10 @@ class SessionRecorder {
   /// The session so far (it may be called during the session; it allocates).
   SessionSummary summary() const;
   /// summary() as JSON, written atomically. Throws InputError naming the file on I/O failure.
-  void write_json(const std::string& path) const;
+  /// truth: a simulator's ground truth, shown next to the robot's estimates (optional).
+  void write_json(const std::string& path, const SessionTruth* truth = nullptr) const;
   /// The picture, written atomically. Throws InputError naming the file on I/O failure.
-  void write_svg(const std::string& path, const std::string& title = "walking session") const;
+  void write_svg(const std::string& path, const std::string& title = "", const SessionTruth* truth = nullptr) const;
 
  private:
   struct Impl;
