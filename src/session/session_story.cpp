@@ -146,10 +146,10 @@ class Story {
       add(StoryLine::text, say("status.limited", {{"time", dur(t->seconds)}}));
     }
     if (const StatusTime* t = find_status(s_, Status::waiting_for_person); t && follow()) {
-      add(StoryLine::text, say("status.waiting", {{"count", std::to_string(t->episodes)}, {"time", dur(t->seconds)}}));
+      add(StoryLine::text, say(text::counted("status.waiting", t->episodes).c_str(), {{"count", std::to_string(t->episodes)}, {"time", dur(t->seconds)}}));
     }
     if (const StatusTime* t = find_status(s_, Status::searching_person)) {
-      add(StoryLine::text, say("status.searching", {{"count", std::to_string(t->episodes)}, {"time", dur(t->seconds)}}));
+      add(StoryLine::text, say(text::counted("status.searching", t->episodes).c_str(), {{"count", std::to_string(t->episodes)}, {"time", dur(t->seconds)}}));
     }
     if (const StatusTime* t = find_status(s_, Status::locked)) {
       add(StoryLine::text, say("status.locked", {{"time", dur(t->seconds)}}));

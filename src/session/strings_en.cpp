@@ -55,8 +55,10 @@ const Entry kEntries[] = {
     {"fault.more", "... and {count} more (listed in the session file)."},
     {"fault.none", "No fault of the robot's sensors or software."},
     {"status.limited", "It slowed down to protect its joints from heat or to keep to the speed limit for {time}."},
-    {"status.waiting", "It waited for the person {count} times ({time} in all)."},
-    {"status.searching", "It lost sight of the person {count} times and looked for them ({time} in all)."},
+    {"status.waiting.one", "It waited for the person once ({time})."},
+    {"status.waiting.many", "It waited for the person {count} times ({time} in all)."},
+    {"status.searching.one", "It lost sight of the person once and looked for them ({time})."},
+    {"status.searching.many", "It lost sight of the person {count} times and looked for them ({time} in all)."},
     {"status.locked", "The therapist locked its motion for {time}."},
 
     // Why the robot stopped, to follow "because".

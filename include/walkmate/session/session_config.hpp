@@ -59,7 +59,7 @@ struct SessionConfig {
 
   // --- what was around (the picture's obstacles) ------------------------------------------------
   /// The nearest obstacle is kept with the path while the footprint's clearance is below this
-  /// (m): 1 m is where R_c starts to cut in (method.md eq. 5) ...
+  /// (m): 1 m is where R_c is 0.5 (method.md eq. 5) ...
   double obstacle_near_m = 1.0;
   /// ... up to this many points (thinned to every second one when full).
   std::size_t obstacle_capacity = 20000;
