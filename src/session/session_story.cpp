@@ -71,10 +71,12 @@ class Story {
                                         {"session", dur(s_.session_time_s)},
                                         {"speed", num(s_.mean_walking_speed_mps, 2)}}));
     }
+    const char* variant = follow() ? "follow" : "";
     if (s_.stops == 0) {
-      add(StoryLine::text, text::phrase(lang_, "stops.none"));
+      add(StoryLine::text, text::phrase(lang_, "stops.none", variant));
     } else {
-      add(StoryLine::text, say(text::counted("stops", s_.stops).c_str(), {{"count", std::to_string(s_.stops)},
+      const std::string key = follow() ? text::counted("stops.follow", s_.stops) : text::counted("stops", s_.stops);
+      add(StoryLine::text, say(key.c_str(), {{"count", std::to_string(s_.stops)},
                                                                           {"total", dur(s_.stopped_time_s)},
                                                                           {"longest", dur(s_.longest_stop_s)}}));
     }
@@ -104,10 +106,12 @@ class Story {
                                 {"time", dur(s_.takeover_time_s)},
                                 {"percent", pct(share)}}));
       const std::string strongest = pct(1.0 - s_.min_takeover_compliance);
+      const char* variant = follow() ? "follow" : "";
       if (s_.strong_steering_time_s > 0.0) {
-        add(StoryLine::text, say("steer.strong", {{"time", dur(s_.strong_steering_time_s)}, {"percent", strongest}}));
+        add(StoryLine::text, text::fill(text::phrase(lang_, "steer.strong", variant),
+                                        {{"time", dur(s_.strong_steering_time_s)}, {"percent", strongest}}));
       } else {
-        add(StoryLine::text, say("steer.gentle", {{"percent", strongest}}));
+        add(StoryLine::text, text::fill(text::phrase(lang_, "steer.gentle", variant), {{"percent", strongest}}));
       }
     }
   }

@@ -191,6 +191,10 @@ void fault_sign(std::string& out, double x, double y, double r) {
              y - r, x + r, y + 0.8 * r, x - r, y + 0.8 * r);
 }
 
+const char* variant_of(const SessionSummary& s) {
+  return s.info.mode == SessionMode::follow ? "follow" : "";
+}
+
 void marks_layer(std::string& out, const SessionSummary& s, const View& v, const std::string& lang, double plot_h) {
   for (const TakeoverEpisode& e : s.takeover_episodes) cause(out, e.position, e.obstacle, v);
   for (const StatusEpisode& e : s.status_episodes) {
@@ -200,8 +204,8 @@ void marks_layer(std::string& out, const SessionSummary& s, const View& v, const
   std::vector<Vec2> labels;
   for (const TakeoverEpisode& e : s.takeover_episodes) {
     ++n;
-    const std::string tip = text::say(lang, "tip.takeover",
-                                      {{"number", std::to_string(n)},
+    const std::string tip = text::fill(text::phrase(lang, "tip.takeover", variant_of(s)),
+                                       {{"number", std::to_string(n)},
                                        {"clock", text::clock(e.start_s)},
                                        {"time", text::duration(lang, e.duration_s)},
                                        {"percent", percent(1.0 - e.min_compliance)}});
@@ -317,6 +321,7 @@ double panel(std::string& out, const std::vector<StoryLine>& story, double x, do
 double legend(std::string& out, const SessionSummary& s, const SessionConfig& c, const SessionTruth* truth, double x,
               double y) {
   const std::string& lang = c.language;
+  const char* variant = variant_of(s);
   y += 12;
   out += fmt("<text x='%.0f' y='%.0f' font-size='14' font-weight='bold'>", x, y) +
          xml_escape(text::phrase(lang, "legend")) + "</text>\n";
@@ -326,9 +331,11 @@ double legend(std::string& out, const SessionSummary& s, const SessionConfig& c,
                compliance_colour(1.0 - k / 10.0).c_str());
   y += 14;
   out += fmt("<text x='%.0f' y='%.0f' font-size='12'>", x, y) +
-         xml_escape(text::phrase(lang, "legend.person_steers")) + "</text>\n";
+         xml_escape(text::phrase(lang, "legend.person_steers", variant)) + "</text>\n";
+  // The right end's words on their own line: both may be longer than half the bar.
+  y += 14;
   out += fmt("<text x='%.0f' y='%.0f' font-size='12' text-anchor='end'>", x + 242, y) +
-         xml_escape(text::phrase(lang, "legend.robot_steers")) + "</text>\n";
+         xml_escape(text::phrase(lang, "legend.robot_steers", variant)) + "</text>\n";
   y += 24;
   auto item = [&](const std::string& symbol, const std::string& words) {
     out += symbol;
@@ -336,17 +343,17 @@ double legend(std::string& out, const SessionSummary& s, const SessionConfig& c,
     y += 22;
   };
   item(fmt("<circle cx='%.0f' cy='%.0f' r='8' fill='none' stroke='#d01010' stroke-width='3'/>\n", x + 9, y - 5),
-       text::phrase(lang, "legend.takeover"));
+       text::phrase(lang, "legend.takeover", variant));
   item(fmt("<line x1='%.0f' y1='%.0f' x2='%.0f' y2='%.0f' stroke='%s' stroke-width='1.5'/>"
            "<circle cx='%.0f' cy='%.0f' r='5' fill='%s'/>\n",
            x, y - 5, x + 14, y - 5, kCause, x + 14, y - 5, kCause),
-       text::phrase(lang, "legend.cause"));
+       text::phrase(lang, "legend.cause", variant));
   item(fmt("<circle cx='%.0f' cy='%.0f' r='2' fill='%s'/><circle cx='%.0f' cy='%.0f' r='2' fill='%s'/>"
            "<circle cx='%.0f' cy='%.0f' r='2' fill='%s'/>\n",
            x + 3, y - 4, kNear, x + 9, y - 7, kNear, x + 15, y - 3, kNear),
        text::say(lang, "legend.near", {{"distance", text::number(lang, c.obstacle_near_m, 1)}}));
   item(fmt("<rect x='%.0f' y='%.0f' width='12' height='12' fill='#2060d0'/>\n", x + 3, y - 11),
-       text::phrase(lang, "legend.still"));
+       text::phrase(lang, "legend.still", variant));
   std::string sign;
   stop_sign(sign, x + 9, y - 5, 8, "#c00000");
   item(sign + "\n", text::phrase(lang, "legend.safety"));

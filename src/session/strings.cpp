@@ -44,6 +44,15 @@ std::string phrase(const std::string& language, const char* key) {
   return key;
 }
 
+std::string phrase(const std::string& language, const char* key, const char* variant) {
+  if (variant && *variant) {
+    const std::string k = std::string(key) + "." + variant;
+    std::string t = phrase(language, k.c_str());
+    if (t != k) return t;
+  }
+  return phrase(language, key);
+}
+
 std::string fill(std::string s, std::initializer_list<std::pair<const char*, std::string>> values) {
   for (const auto& [name, value] : values) {
     const std::string tag = std::string("{") + name + "}";

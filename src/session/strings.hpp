@@ -30,6 +30,10 @@ std::string language_codes();
 /// English lacks it too, so a missing word shows instead of vanishing).
 std::string phrase(const std::string& language, const char* key);
 
+/// The text of "<key>.<variant>" (e.g. "legend.still.follow"), or of key when no table has the
+/// variant: a mode words only what differs.
+std::string phrase(const std::string& language, const char* key, const char* variant);
+
 /// s with every "{name}" replaced by its value.
 std::string fill(std::string s, std::initializer_list<std::pair<const char*, std::string>> values);
 

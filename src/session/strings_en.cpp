@@ -29,6 +29,9 @@ const Entry kEntries[] = {
     {"stops.one", "Stood still once after walking ({total})."},
     {"stops.many", "Stood still {count} times after walking ({total} in all, the longest {longest})."},
     {"stops.none", "Did not stand still on the way."},
+    {"stops.follow.one", "The robot stood still once after walking ({total})."},
+    {"stops.follow.many", "The robot stood still {count} times after walking ({total} in all, the longest {longest})."},
+    {"stops.follow.none", "The robot did not stand still on the way."},
     {"pushes.one", "Pushed the robot once, with {force} N on average (at most {max} N)."},
     {"pushes.many", "Pushed the robot {count} times, with {force} N on average (firm pushes {p90} N, at most {max} N)."},
     {"pushes.none", "Nobody pushed the robot."},
@@ -44,6 +47,8 @@ const Entry kEntries[] = {
     {"steer.none", "The robot never had to steer: the person was in control all the time."},
     {"steer.strong", "It steered strongly (more than the person) for {time}; at its strongest it did {percent} % of the steering."},
     {"steer.gentle", "It always steered gently: at its strongest it did {percent} % of the steering."},
+    {"steer.strong.follow", "It changed course strongly for {time}."},
+    {"steer.gentle.follow", "It always changed course gently."},
 
     // --- stops by the robot -----------------------------------------------------------------
     {"section.stops", "When the robot stopped by itself"},
@@ -103,6 +108,11 @@ const Entry kEntries[] = {
     {"legend.person_steers", "the person steered"},
     {"legend.robot_steers", "the robot steered"},
     {"legend.takeover", "the robot helped steer (numbered)"},
+    {"legend.person_steers.follow", "it went where the person led"},
+    {"legend.robot_steers.follow", "it kept off obstacles"},
+    {"legend.takeover.follow", "it changed course around an obstacle (numbered)"},
+    {"legend.cause.follow", "what it changed course for or stopped for"},
+    {"legend.still.follow", "the robot stood still"},
     {"legend.cause", "what it steered round or stopped for"},
     {"legend.near", "obstacles and people it sensed within {distance} m"},
     {"legend.still", "the person stood still"},
@@ -117,6 +127,7 @@ const Entry kEntries[] = {
     {"end", "end"},
     {"scale", "1 m"},
     {"tip.takeover", "{number}: at {clock} the robot helped steer for {time}, at most {percent} % of the steering"},
+    {"tip.takeover.follow", "{number}: at {clock} the robot changed course around an obstacle for {time}"},
     {"tip.still", "stood still for {time} at {clock}"},
     {"tip.stop", "at {clock} the robot stopped for {time} because {reason}"},
 };
