@@ -148,7 +148,9 @@ std::string session_json_text(const SessionSummary& s, const SessionConfig& c, c
                  {"takeover_deviation_radps", c.takeover_deviation_radps},
                  {"obstacle_near_m", c.obstacle_near_m},
                  {"language", c.language}};
-  return j.dump(2) + "\n";
+  // The ids and the date come from the application: a byte that is not UTF-8 becomes U+FFFD
+  // instead of failing the whole file.
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace walkmate::session

@@ -81,14 +81,17 @@ void SessionState::add_obstacle_point(Vec2 p) noexcept {
   obstacle_buf[obstacle_n++] = p;
 }
 
+// Beyond the clearance queries' range a reported clearance means "nothing near" (the
+// non-assisted loop reports 1e9 m: no obstacle at all).
+constexpr double kNothingNearM = 4.0;
+
 void SessionState::sight_obstacle(const StepOutput& out) noexcept {
   sighting = ObstacleSighting{};
-  // Input and setup faults carry no measurement; beyond 4 m is "nothing near" (the clearance
-  // queries' range), and the non-assisted loop reports no obstacle at all.
+  // Input and setup faults carry no measurement.
   const int stage = stage_of(out.status);
   const double d = out.clearance_m;
   const double n = norm(out.obstacle_direction);
-  if (!have_pose || stage == 1 || stage == 6 || !std::isfinite(d) || d > 4.0 || !(n > 0.5)) return;
+  if (!have_pose || stage == 1 || stage == 6 || !std::isfinite(d) || d > kNothingNearM || !(n > 0.5)) return;
   const Vec2 dir = out.obstacle_direction * (1.0 / n);
   // The footprint's point facing the obstacle: its support vertex along the direction (the
   // middle of an edge when the direction is that edge's normal).

@@ -20,9 +20,36 @@ using svg::compliance_colour;
 using svg::fmt;
 using svg::View;
 
+// The length of the valid UTF-8 sequence starting at s[i], or 0 when it is not one.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(i + k) >> 6) != 0x2) return 0;
+  }
+  return n;
+}
+
+// Text for XML: markup characters escaped; bytes that are not UTF-8 and control characters
+// (an id typed or read from a file) become U+FFFD, so the picture always opens.
 std::string xml_escape(const std::string& s) {
   std::string o;
-  for (char c : s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8_length(s, i);
+    const char c = s[i];
+    if (n == 0 || (n == 1 && static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n')) {
+      o += "\xef\xbf\xbd";
+      i += 1;
+      continue;
+    }
+    if (n > 1) {
+      o.append(s, i, n);
+      i += n;
+      continue;
+    }
+    ++i;
     switch (c) {
       case '<':
         o += "&lt;";

@@ -218,3 +218,18 @@ TEST(SessionSvg, DrawsMapPathTakeoversStopsAndHeadlines) {
   EXPECT_NE(svg.find("stroke='#e66c20'"), std::string::npos);
   EXPECT_NE(svg.find("stroke='#00b420'"), std::string::npos);
 }
+
+TEST(SessionReport, IdsThatAreNotUtf8StillGiveValidFiles) {
+  SessionRecorder rec;
+  sample(rec);
+  SessionInfo info;
+  info.patient_id = "P\xff-1";  // a stray Latin-1 byte
+  info.profile_id = "steady\x01";
+  rec.set_info(info);
+  const nlohmann::json j = nlohmann::json::parse(session_json_text(rec.summary(), rec.config()));
+  EXPECT_EQ(j.at("patient_id"), "P\xef\xbf\xbd-1");
+  const std::string svg = session_svg_text(rec.summary(), rec.config(), nullptr, "walk");
+  EXPECT_NE(svg.find("Patient: P\xef\xbf\xbd-1"), std::string::npos);
+  EXPECT_NE(svg.find("Profile: steady\xef\xbf\xbd"), std::string::npos);
+  EXPECT_EQ(svg.find('\xff'), std::string::npos);
+}
