@@ -39,8 +39,8 @@ class Story {
     add(StoryLine::text, s_.info.date.empty() ? text::phrase(lang_, "date.unknown")
                                               : say("date", {{"date", readable_date(s_.info.date)}}));
     const std::string none = text::phrase(lang_, "not_given");
-    add(StoryLine::text, say("patient_profile", {{"patient", s_.info.patient_id.empty() ? none : s_.info.patient_id},
-                                                 {"profile", s_.info.profile_id.empty() ? none : s_.info.profile_id}}));
+    add(StoryLine::text, say("patient", {{"patient", s_.info.patient_id.empty() ? none : s_.info.patient_id}}));
+    add(StoryLine::text, say("profile", {{"profile", s_.info.profile_id.empty() ? none : s_.info.profile_id}}));
     add(StoryLine::text, text::phrase(lang_, ("mode." + std::string(to_string(s_.info.mode))).c_str()));
     walk();
     steering();

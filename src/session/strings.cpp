@@ -87,6 +87,7 @@ std::string number(const std::string& language, double value, int decimals) {
 
 std::string duration(const std::string& language, double seconds) {
   const long t = std::lround(std::max(0.0, std::isfinite(seconds) ? seconds : 0.0));
+  if (t == 0 && seconds > 0.0) return phrase(language, "duration.under_1s");  // never "0 s" of something that happened
   if (t < 60) return say(language, "duration.s", {{"s", std::to_string(t)}});
   if (t < 3600) {
     return say(language, "duration.min_s", {{"min", std::to_string(t / 60)}, {"s", svg::fmt("%02ld", t % 60)}});

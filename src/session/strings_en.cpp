@@ -9,6 +9,7 @@ namespace {
 const Entry kEntries[] = {
     {"decimal_separator", "."},
     {"duration.s", "{s} s"},
+    {"duration.under_1s", "less than 1 s"},
     {"duration.min_s", "{min} min {s} s"},
     {"duration.h_min", "{h} h {min} min"},
     {"not_given", "not given"},
@@ -17,7 +18,8 @@ const Entry kEntries[] = {
     {"title", "Walking session"},
     {"date", "Date: {date}"},
     {"date.unknown", "Date: not recorded"},
-    {"patient_profile", "Patient: {patient}    Profile: {profile}"},
+    {"patient", "Patient: {patient}"},
+    {"profile", "Profile: {profile}"},
     {"mode.assisted", "The person pushed the robot; it helped steer around obstacles."},
     {"mode.non_assisted", "The person pushed the robot; it did not help steer (no assistance)."},
     {"mode.follow", "Follow mode: the robot walked beside the person; nobody pushes it."},

@@ -214,6 +214,8 @@ TEST(SessionPlainWords, StringsTableFillsPlaceholdersAndNeverLosesAWord) {
   EXPECT_EQ(text::duration("en", 200.0), "3 min 20 s");
   EXPECT_EQ(text::duration("en", 3900.0), "1 h 05 min");
   EXPECT_EQ(text::clock(3725.0), "1:02:05");
+  EXPECT_EQ(text::duration("en", 0.3), "less than 1 s");
+  EXPECT_EQ(text::duration("en", 0.0), "0 s");
   EXPECT_EQ(text::number("en", -0.01, 1), "0.0");
   // A key no table has shows itself instead of vanishing; every status has a reason.
   EXPECT_EQ(text::phrase("en", "no.such.key"), "no.such.key");
