@@ -15,6 +15,7 @@ PACKAGES=(
   chromium                      # the HTML report's test in a headless browser
   libpng-dev                    # PNG map images
   doxygen                       # the API reference (cmake --build build --target docs)
+  librsvg2-bin fonts-dejavu-core  # rsvg-convert: the session summary's picture rendered in a test
 )
 
 missing=()
