@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <list>
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "clearance/edt.hpp"
@@ -71,6 +75,72 @@ struct OwnedBuffers {
   }
 };
 
+// The fields built last, by grid: every controller of a benchmark run builds the same fields of
+// the same map (the planner's and the exact clearance's), each taking up to a second on a big map.
+// A field with a smaller saturation distance follows exactly from one with a larger one (both
+// saturate the same exact distance, and float rounding is monotone).
+class BuiltFields {
+ public:
+  struct Found {
+    std::shared_ptr<const std::vector<float>> distances;
+    double max_distance = 0.0;
+    std::uint64_t key = 0;
+  };
+  static BuiltFields& instance() {
+    static BuiltFields fields;
+    return fields;
+  }
+  /// A stored field of this grid with at least max_distance, moved to the front; distances null if none.
+  Found find(const OccupancyGrid& grid, bool unknown_is_obstacle, double max_distance) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->unknown_is_obstacle != unknown_is_obstacle || it->max_distance < max_distance || !same_grid(*it, grid)) continue;
+      entries_.splice(entries_.begin(), entries_, it);
+      Entry& e = entries_.front();
+      return {e.distances, e.max_distance, key_of(e, max_distance)};
+    }
+    return {};
+  }
+  /// Stores a field just built (replacing a smaller one of the same grid); returns its key.
+  std::uint64_t store(const OccupancyGrid& grid, bool unknown_is_obstacle, double max_distance, const std::vector<float>& distances) {
+    Entry e{grid.cells(), grid.width(), grid.height(), grid.resolution(), grid.map_T_grid(), unknown_is_obstacle, max_distance,
+            std::make_shared<const std::vector<float>>(distances), {}};
+    const std::lock_guard<std::mutex> lock(mutex_);
+    entries_.remove_if([&](const Entry& o) { return o.unknown_is_obstacle == unknown_is_obstacle && same_grid(o, grid); });
+    entries_.push_front(std::move(e));
+    while (entries_.size() > kCapacity) entries_.pop_back();
+    return key_of(entries_.front(), max_distance);
+  }
+
+ private:
+  static constexpr std::size_t kCapacity = 4;  // maps
+  struct Entry {
+    std::vector<Cell> cells;
+    int width, height;
+    double resolution;
+    Pose2 map_T_grid;
+    bool unknown_is_obstacle;
+    double max_distance;
+    std::shared_ptr<const std::vector<float>> distances;
+    std::vector<std::pair<double, std::uint64_t>> keys;  // per saturation distance read from it
+  };
+  static bool same_grid(const Entry& e, const OccupancyGrid& g) {
+    const Pose2& t = g.map_T_grid();
+    return e.width == g.width() && e.height == g.height() && e.resolution == g.resolution() && e.map_T_grid.x == t.x &&
+           e.map_T_grid.y == t.y && e.map_T_grid.yaw == t.yaw && e.cells.size() == g.cells().size() &&
+           std::memcmp(e.cells.data(), g.cells().data(), e.cells.size() * sizeof(Cell)) == 0;
+  }
+  std::uint64_t key_of(Entry& e, double max_distance) {
+    for (const auto& [d, k] : e.keys)
+      if (d == max_distance) return k;
+    e.keys.emplace_back(max_distance, ++next_key_);
+    return next_key_;
+  }
+  std::mutex mutex_;
+  std::list<Entry> entries_;
+  std::uint64_t next_key_ = 0;
+};
+
 }  // namespace
 
 void DistanceField::set_geometry(int width, int height, double resolution, const Pose2& map_T_grid,
@@ -97,12 +167,21 @@ void DistanceField::set_geometry(int width, int height, double resolution, const
   cos_yaw_ = std::cos(map_T_grid.yaw);
   sin_yaw_ = std::sin(map_T_grid.yaw);
   margin_m_ = kMarginCells * resolution + kStorageSlack_m;
-  distances_.assign(static_cast<std::size_t>(width + 1) * static_cast<std::size_t>(height + 1), 0.0f);
 }
 
 void DistanceField::build(const OccupancyGrid& grid, bool unknown_is_obstacle, double max_distance_m) {
   set_geometry(grid.width(), grid.height(), grid.resolution(), grid.map_T_grid(), max_distance_m);
   unknown_is_obstacle_ = unknown_is_obstacle;
+  window_seed_.clear();
+  BuiltFields& built = BuiltFields::instance();
+  if (const BuiltFields::Found f = built.find(grid, unknown_is_obstacle, max_distance_m); f.distances) {
+    const float cap = static_cast<float>(max_distance_m_);
+    distances_.resize(f.distances->size());
+    std::transform(f.distances->begin(), f.distances->end(), distances_.begin(), [&](float v) { return std::min(v, cap); });
+    content_key_ = f.key;
+    return;
+  }
+  distances_.assign(static_cast<std::size_t>(width_ + 1) * static_cast<std::size_t>(height_ + 1), 0.0f);
   OwnedBuffers owned;
   const Buffers b = owned.view(width_ + 1, height_ + 1);
   const auto is_obstacle = [&](int c, int r) {
@@ -111,10 +190,12 @@ void DistanceField::build(const OccupancyGrid& grid, bool unknown_is_obstacle, d
   };
   compute_vertices(is_obstacle, width_, height_, 0, 0, width_, height_, 0, 0, width_, height_, resolution_,
                    max_distance_m_, b, distances_.data());
+  content_key_ = built.store(grid, unknown_is_obstacle, max_distance_m_, distances_);
 }
 
 void DistanceField::update_region(const OccupancyGrid& grid, Vec2 lo, Vec2 hi) {
-  if (empty()) throw InputError("", "distance_field", "", "update_region() before build()");
+  if (distances_.empty()) throw InputError("", "distance_field", "", "update_region() before build()");
+  content_key_ = 0;  // no longer the built field
   if (grid.width() != width_ || grid.height() != height_ || grid.resolution() != resolution_) {
     throw InputError("", "distance_field.update_region.grid",
                      std::to_string(grid.width()) + "x" + std::to_string(grid.height()),
@@ -159,17 +240,12 @@ void DistanceField::update_region(const OccupancyGrid& grid, Vec2 lo, Vec2 hi) {
 
 void DistanceField::configure_window(int width, int height, double resolution, double max_distance_m) {
   set_geometry(width, height, resolution, Pose2{}, max_distance_m);
-  const auto n = static_cast<std::size_t>(width + 1) * static_cast<std::size_t>(height + 1);
-  window_seed_.assign(n, 0);
-  window_sq_.assign(n, 0.0);
-  const auto line = static_cast<std::size_t>(std::max(width, height) + 1);
-  window_f_.assign(line, 0.0);
-  window_d_.assign(line, 0.0);
-  window_v_.assign(line, 0);
-  window_z_.assign(line + 1, 0.0);
+  distances_.clear();
+  content_key_ = 0;
+  window_seed_.assign(static_cast<std::size_t>(width + 1) * static_cast<std::size_t>(height + 1), 1);
 }
 
-void DistanceField::rebuild_window(const std::uint8_t* cell_obstacle, const Pose2& map_T_grid) noexcept {
+void DistanceField::set_window(const std::uint8_t* cell_obstacle, const Pose2& map_T_grid) noexcept {
   map_T_grid_ = map_T_grid;
   cos_yaw_ = std::cos(map_T_grid.yaw);
   sin_yaw_ = std::sin(map_T_grid.yaw);
@@ -191,12 +267,48 @@ void DistanceField::rebuild_window(const std::uint8_t* cell_obstacle, const Pose
       out[i] = static_cast<std::uint8_t>((below[i - 1] | below[i] | above[i - 1] | above[i]) != 0);
     }
   }
-  const EdtScratchView scratch{window_f_.data(), window_d_.data(), window_v_.data(), window_z_.data()};
-  clearance_detail::squared_edt(seed, width_ + 1, height_ + 1, window_sq_.data(), scratch);
-  for (std::size_t k = 0, n = V * static_cast<std::size_t>(height_ + 1); k < n; ++k) {
-    const double q = window_sq_[k];
-    distances_[k] = static_cast<float>(q >= kEdtInf ? max_distance_m_ : std::min(std::sqrt(q) * resolution_, max_distance_m_));
+}
+
+float DistanceField::window_vertex(int i, int j) const noexcept {
+  // The nearest seed by growing square rings: a seed in ring r is at least r away, so the
+  // search ends when r reaches the best distance found, or the saturation distance.
+  const int w = width_ + 1, h = height_ + 1;
+  const std::uint8_t* seed = window_seed_.data();
+  const auto at = [&](int x, int y) { return seed[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] != 0; };
+  long best = -1;
+  const auto consider = [&](int dx, int dy) {
+    const long q = static_cast<long>(dx) * dx + static_cast<long>(dy) * dy;
+    if (best < 0 || q < best) best = q;
+  };
+  for (int r = 0;; ++r) {
+    const long r2 = static_cast<long>(r) * r;
+    if ((best >= 0 && r2 >= best) || std::sqrt(static_cast<double>(r2)) * resolution_ >= max_distance_m_) break;
+    if (i - r < 0 && j - r < 0 && i + r >= w && j + r >= h) break;  // the ring lies outside
+    if (r == 0) {
+      if (at(i, j)) best = 0;
+      continue;
+    }
+    const int x0 = std::max(i - r, 0), x1 = std::min(i + r, w - 1);
+    for (const int y : {j - r, j + r}) {
+      if (y < 0 || y >= h) continue;
+      for (int x = x0; x <= x1; ++x)
+        if (at(x, y)) consider(x - i, y - j);
+    }
+    const int y0 = std::max(j - r + 1, 0), y1 = std::min(j + r - 1, h - 1);
+    for (const int x : {i - r, i + r}) {
+      if (x < 0 || x >= w) continue;
+      for (int y = y0; y <= y1; ++y)
+        if (at(x, y)) consider(x - i, y - j);
+    }
   }
+  // The EDT's conversion (compute_vertices()), on the same exact squared distance.
+  const double q = best < 0 ? kEdtInf : static_cast<double>(best);
+  return static_cast<float>(q >= kEdtInf ? max_distance_m_ : std::min(std::sqrt(q) * resolution_, max_distance_m_));
+}
+
+float DistanceField::vertex_value(int i, int j) const noexcept {
+  if (!window_seed_.empty()) return window_vertex(i, j);
+  return distances_[static_cast<std::size_t>(j) * static_cast<std::size_t>(width_ + 1) + static_cast<std::size_t>(i)];
 }
 
 double DistanceField::distance(Vec2 p) const noexcept {
@@ -206,7 +318,7 @@ double DistanceField::distance(Vec2 p) const noexcept {
 
 double DistanceField::distance_and_gradient(Vec2 p, Vec2& gradient) const noexcept {
   gradient = Vec2{};
-  if (distances_.empty()) return 0.0;
+  if (empty()) return 0.0;
   // Map -> grid frame (precomputed cos/sin: this is the hot path).
   const double dx = p.x - map_T_grid_.x, dy = p.y - map_T_grid_.y;
   const double u = (cos_yaw_ * dx + sin_yaw_ * dy) * inv_resolution_;
@@ -215,9 +327,14 @@ double DistanceField::distance_and_gradient(Vec2 p, Vec2& gradient) const noexce
   const int i = std::min(static_cast<int>(u), width_ - 1);
   const int j = std::min(static_cast<int>(v), height_ - 1);
   const double fu = u - i, fv = v - j;
-  const auto stride = static_cast<std::size_t>(width_ + 1);
-  const float* row = distances_.data() + static_cast<std::size_t>(j) * stride + static_cast<std::size_t>(i);
-  const double a = row[0], b = row[1], c = row[stride], e = row[stride + 1];
+  double a, b, c, e;
+  if (window_seed_.empty()) {
+    const auto stride = static_cast<std::size_t>(width_ + 1);
+    const float* row = distances_.data() + static_cast<std::size_t>(j) * stride + static_cast<std::size_t>(i);
+    a = row[0], b = row[1], c = row[stride], e = row[stride + 1];
+  } else {
+    a = window_vertex(i, j), b = window_vertex(i + 1, j), c = window_vertex(i, j + 1), e = window_vertex(i + 1, j + 1);
+  }
   const double bottom = a + fu * (b - a), top = c + fu * (e - c);
   const double value = bottom + fv * (top - bottom);
   // Gradient of the bilinear interpolant in grid axes, rotated into the map frame.

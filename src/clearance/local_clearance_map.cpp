@@ -75,6 +75,11 @@ void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Foot
   last_sonar_stamp_.assign(static_cast<std::size_t>(kMaxSonars), kNever);
   last_contact_stamp_ = kNever;
   field_.configure_window(n_, n_, res_, config.field_max_distance_m);
+  prior_window_.assign(cells, 0);
+  prior_near_.assign(cells, 0);
+  const auto padded = static_cast<std::size_t>(n_ + 2 * kPriorReach);
+  prior_padded_.assign(padded * padded, 0);
+  prior_window_valid_ = false;
   live_count_ = 0;
   configured_ = true;
 }
@@ -140,6 +145,56 @@ bool LocalClearanceMap::prior_obstacle(Vec2 p) const noexcept {
   if (!(u >= 0.0 && v >= 0.0 && u < prior_.width() && v < prior_.height())) return config_.unknown_is_obstacle;
   const Cell c = prior_.at(static_cast<int>(u), static_cast<int>(v));
   return c == Cell::occupied || (c == Cell::unknown && config_.unknown_is_obstacle);
+}
+
+void LocalClearanceMap::roll_prior() noexcept {
+  if (prior_window_valid_ && prior_gx0_ == gx0_ && prior_gy0_ == gy0_) return;
+  prior_window_valid_ = true;
+  prior_gx0_ = gx0_, prior_gy0_ = gy0_;
+  const auto n = static_cast<std::size_t>(n_);
+  for (int j = 0; j < n_; ++j)
+    for (int i = 0; i < n_; ++i) {
+      bool prior = false;
+      if (prior_aligned_) {
+        prior = prior_obstacle_cell(gx0_ + i, gy0_ + j);
+      } else if (has_prior_) {
+        prior = prior_obstacle(origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_});
+      }
+      prior_window_[static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)] = prior ? 1 : 0;
+    }
+  // Chessboard distance transform (two raster passes, exact for the L-infinity metric) over the
+  // window padded by kPriorReach: the nearest prior obstacle within that reach lies inside it.
+  const int m = n_ + 2 * kPriorReach;
+  const auto far = static_cast<std::uint8_t>(kPriorReach + 1);
+  std::uint8_t* d = prior_padded_.data();
+  const auto at = [&](int i, int j) -> std::uint8_t& { return d[static_cast<std::size_t>(j) * static_cast<std::size_t>(m) + static_cast<std::size_t>(i)]; };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) at(i, j) = prior_obstacle_cell(gx0_ - kPriorReach + i, gy0_ - kPriorReach + j) ? 0 : far;
+  const auto relax = [&](std::uint8_t& v, std::uint8_t from) {
+    if (from + 1 < v) v = static_cast<std::uint8_t>(from + 1);
+  };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      std::uint8_t& v = at(i, j);
+      if (i > 0) relax(v, at(i - 1, j));
+      if (j > 0) {
+        relax(v, at(i, j - 1));
+        if (i > 0) relax(v, at(i - 1, j - 1));
+        if (i + 1 < m) relax(v, at(i + 1, j - 1));
+      }
+    }
+  for (int j = m - 1; j >= 0; --j)
+    for (int i = m - 1; i >= 0; --i) {
+      std::uint8_t& v = at(i, j);
+      if (i + 1 < m) relax(v, at(i + 1, j));
+      if (j + 1 < m) {
+        relax(v, at(i, j + 1));
+        if (i + 1 < m) relax(v, at(i + 1, j + 1));
+        if (i > 0) relax(v, at(i - 1, j + 1));
+      }
+    }
+  for (int j = 0; j < n_; ++j)
+    for (int i = 0; i < n_; ++i) prior_near_[static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)] = at(i + kPriorReach, j + kPriorReach);
 }
 
 Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const SensorFrame& frame) noexcept {
@@ -224,42 +279,39 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   // obstacles come along: recent laser hits away from every prior obstacle (sonar arcs and
   // bumper hits mark too broadly to stop on).
   const int gap = static_cast<int>(std::ceil(config_.unmapped_prior_gap_m / res_ - 1e-9));
+  roll_prior();
   int live = 0, unmapped = 0;
   const std::int64_t n = n_;
   const std::int64_t sx0 = ((gx0_ % n) + n) % n;
   for (int j = 0; j < n_; ++j) {
     const std::int64_t gy = gy0_ + j;
     const std::int64_t sy = ((gy % n) + n) % n;
-    std::uint8_t* out = mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
-    std::uint8_t* out_unmapped = unmapped_mask_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+    const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+    std::uint8_t* out = mask_.data() + row;
+    std::uint8_t* out_unmapped = unmapped_mask_.data() + row;
+    const std::uint8_t* prior_row = prior_window_.data() + row;
+    const std::uint8_t* near_row = prior_near_.data() + row;
     std::int64_t sx = sx0;
     for (int i = 0; i < n_; ++i) {
       const std::int64_t gx = gx0_ + i;
       const auto s = static_cast<std::size_t>(sy * n + sx);
       sx = sx + 1 == n ? 0 : sx + 1;
-      const bool hit = hit_key_[s] == key_of(gx, gy) && now - hit_time_[s] <= config_.hit_lifetime_s;
+      const bool held = hit_key_[s] == key_of(gx, gy);
+      const double age = now - hit_time_[s];
+      const bool hit = held && age <= config_.hit_lifetime_s;
       live += hit ? 1 : 0;
-      bool prior = false;
-      if (prior_aligned_) {
-        const std::int64_t pc = gx, pr = gy;  // the window shares the prior's lattice
-        if (pc >= 0 && pr >= 0 && pc < prior_.width() && pr < prior_.height()) {
-          const Cell c = prior_.at(static_cast<int>(pc), static_cast<int>(pr));
-          prior = c == Cell::occupied || (c == Cell::unknown && config_.unknown_is_obstacle);
-        } else {
-          prior = config_.unknown_is_obstacle;
-        }
-      } else if (has_prior_) {
-        prior = prior_obstacle(origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_});
-      }
+      const bool prior = prior_row[i] != 0;
       out[i] = (hit || prior) ? 1 : 0;
-      const bool new_to_map = !prior && laser_hit(s, gx, gy, config_.unmapped_recent_s) && !near_prior_obstacle(gx, gy, gap);
+      const bool recent_laser = held && hit_laser_[s] != 0 && age <= config_.unmapped_recent_s;
+      const bool near_prior = gap <= kPriorReach ? near_row[i] <= gap : near_prior_obstacle(gx, gy, gap);
+      const bool new_to_map = !prior && recent_laser && !near_prior;
       out_unmapped[i] = new_to_map ? 1 : 0;
       unmapped += new_to_map ? 1 : 0;
     }
   }
   live_count_ = live;
   unmapped_count_ = unmapped;
-  field_.rebuild_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
+  field_.set_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
   return status;
 }
 
@@ -291,12 +343,27 @@ void LocalClearanceMap::live_obstacles(LiveObstacles& out, double prior_gap_m) c
   const int gap = std::isfinite(prior_gap_m) && prior_gap_m > 0.0 ? std::min(n_, static_cast<int>(std::ceil(prior_gap_m / res_ - 1e-9))) : 0;
   const std::int64_t n = n_;
   const int centre = n_ / 2;  // the robot's cell (see update())
-  const auto live_at = [&](int i, int j) {
-    const std::int64_t gx = gx0_ + i, gy = gy0_ + j;
-    const std::size_t s = static_cast<std::size_t>((((gy % n) + n) % n) * n + (((gx % n) + n) % n));
-    if (!laser_hit(s, gx, gy, config_.hit_lifetime_s)) return false;
-    // (most live hits are the mapped walls themselves)
-    return !near_prior_obstacle(gx, gy, gap);
+  // The prior's Chebyshev distances of this window (update() made them) answer the gap test.
+  const bool rolled = prior_window_valid_ && prior_gx0_ == gx0_ && prior_gy0_ == gy0_ && gap <= kPriorReach;
+  const std::int64_t sx0 = ((gx0_ % n) + n) % n;
+  // Calls f(i, j) for the live cells in row-major order (ring-buffer slots advance with the cell).
+  const auto for_each_live = [&](auto&& f) {
+    for (int j = 0; j < n_; ++j) {
+      const std::int64_t gy = gy0_ + j;
+      const std::int64_t sy = ((gy % n) + n) % n;
+      const std::uint8_t* near_row = prior_near_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+      std::int64_t sx = sx0;
+      for (int i = 0; i < n_; ++i) {
+        const std::int64_t gx = gx0_ + i;
+        const auto s = static_cast<std::size_t>(sy * n + sx);
+        sx = sx + 1 == n ? 0 : sx + 1;
+        // laser_hit(), written out: this runs for every window cell each cycle.
+        if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || !(now_ - hit_time_[s] <= config_.hit_lifetime_s)) continue;
+        // (most live hits are the mapped walls themselves)
+        if (rolled ? near_row[i] <= gap : near_prior_obstacle(gx, gy, gap)) continue;
+        if (!f(i, j)) return;
+      }
+    }
   };
   // Two passes only when the window holds more than the capacity: count per Chebyshev ring
   // around the robot, keep the rings that fit. Row-major order either way, so the same set of
@@ -305,9 +372,10 @@ void LocalClearanceMap::live_obstacles(LiveObstacles& out, double prior_gap_m) c
   if (live_count_ > LiveObstacles::kCapacity) {
     constexpr int kMaxRings = 1001;  // check() caps the window at 1000 cells a side
     int per_ring[kMaxRings] = {};
-    for (int j = 0; j < n_; ++j)
-      for (int i = 0; i < n_; ++i)
-        if (live_at(i, j)) ++per_ring[std::min(kMaxRings - 1, std::max(std::abs(i - centre), std::abs(j - centre)))];
+    for_each_live([&](int i, int j) {
+      ++per_ring[std::min(kMaxRings - 1, std::max(std::abs(i - centre), std::abs(j - centre)))];
+      return true;
+    });
     int total = 0;
     max_ring = -1;
     for (int r = 0; r < kMaxRings && total + per_ring[r] <= LiveObstacles::kCapacity; ++r) {
@@ -315,16 +383,17 @@ void LocalClearanceMap::live_obstacles(LiveObstacles& out, double prior_gap_m) c
       max_ring = r;
     }
   }
-  for (int j = 0; j < n_; ++j)
-    for (int i = 0; i < n_; ++i) {
-      if (std::max(std::abs(i - centre), std::abs(j - centre)) > max_ring || !live_at(i, j)) continue;
-      if (out.count == LiveObstacles::kCapacity) {
-        out.truncated = true;
-        return;
-      }
-      out.points[static_cast<std::size_t>(out.count++)] = origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_};
+  for_each_live([&](int i, int j) {
+    if (std::max(std::abs(i - centre), std::abs(j - centre)) > max_ring) return true;
+    if (out.count == LiveObstacles::kCapacity) {
+      out.truncated = true;
+      return false;
     }
-  out.truncated = out.truncated || max_ring < n_;
+    out.points[static_cast<std::size_t>(out.count++)] = origin_ + Vec2{(i + 0.5) * res_, (j + 0.5) * res_};
+    return true;
+  });
+  if (out.truncated) return;
+  out.truncated = max_ring < n_;
 }
 
 bool LocalClearanceMap::is_obstacle(int col, int row) const noexcept {

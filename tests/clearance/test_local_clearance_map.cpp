@@ -2,6 +2,7 @@
 // sonar hits appear, decay, are cleared by later beams, and stay put while the window rolls.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "clearance/map_fixtures.hpp"
@@ -72,6 +73,58 @@ TEST(LocalClearanceMap, PriorOnlyEqualsTheGlobalExactQueries) {
     ++compared;
   }
   EXPECT_GT(compared, 100);
+}
+
+// The window's field is computed where a query reads it (not by an EDT each cycle): it must
+// give exactly what the EDT over the same cells gives, live hits included.
+void expect_window_field_is_the_edt(const LocalClearanceMap& local, std::mt19937& rng) {
+  const int n = local.cells_per_side();
+  const double res = local.config().resolution_m;
+  const Vec2 o = local.window_origin();
+  OccupancyGrid cells(n, n, res, Pose2{o.x, o.y, 0.0}, Cell::free);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c)
+      if (local.is_obstacle(c, r)) cells.set(c, r, Cell::occupied);
+  DistanceField edt;
+  edt.build(cells, true, local.config().field_max_distance_m);
+  std::uniform_real_distribution<double> u(0.0, n * res);
+  for (int k = 0; k < 400; ++k) {
+    // Random points, and vertices themselves (where the interpolation reads one sample).
+    const Vec2 p = k % 4 == 0 ? o + Vec2{std::floor(u(rng) / res) * res, std::floor(u(rng) / res) * res} : o + Vec2{u(rng), u(rng)};
+    Vec2 ga, gb;
+    const double a = local.distance_and_gradient(p, ga), b = edt.distance_and_gradient(p, gb);
+    ASSERT_EQ(a, b) << p.x << " " << p.y;
+    ASSERT_EQ(ga.x, gb.x);
+    ASSERT_EQ(ga.y, gb.y);
+    ASSERT_EQ(local.distance(p), edt.distance(p));
+  }
+}
+
+TEST(LocalClearanceMap, WindowFieldEqualsTheEdtOverTheSameCells) {
+  const OccupancyGrid g = test::load_map("intel_lab");
+  const Footprint fp;
+  LocalClearanceMap local;
+  local.configure(LocalClearanceConfig{}, fp, pepper_sensor_layout(), &g);
+  // A world with boxes the prior does not know, so that the lasers add live hits.
+  OccupancyGrid world = g;
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(1.0, 28.0);
+  for (int b = 0; b < 40; ++b) {
+    int c = 0, r = 0;
+    if (!world.world_to_cell({u(rng), u(rng)}, c, r)) continue;
+    for (int dr = 0; dr < 4; ++dr)
+      for (int dc = 0; dc < 4; ++dc)
+        if (world.contains(c + dc, r + dr)) world.set(c + dc, r + dr, Cell::occupied);
+  }
+  int compared = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Pose2 p{u(rng), u(rng), 0.3 * k};
+    if (world.at_world(p.position()) != Cell::free) continue;
+    ASSERT_EQ(local.update(k * 0.2, p, simulate(world, pepper_sensor_layout(), p, k * 0.2)), Status::ok);
+    expect_window_field_is_the_edt(local, rng);
+    ++compared;
+  }
+  EXPECT_GT(compared, 10);
 }
 
 // A free 10 x 10 m room (prior) and a "world" with a wall the prior does not know about.

@@ -30,24 +30,28 @@ class DistanceField {
   /// Builds the field over the whole grid. Obstacles: occupied cells, and unknown cells when
   /// unknown_is_obstacle (the default: unknown is not traversable). Distances saturate at
   /// max_distance_m. Outside the grid everything is an obstacle (distance 0).
+  /// Builds of a grid built before (the last few grids, process-wide, thread-safe) copy that
+  /// result, so every controller of a benchmark run shares the work of the first.
   void build(const OccupancyGrid& grid, bool unknown_is_obstacle = true, double max_distance_m = 5.0);
 
   /// Recomputes only the cells whose distance can change when the cells in the map-frame box
   /// [lo, hi] changed in `grid` (same geometry as the grid the field was built from).
   void update_region(const OccupancyGrid& grid, Vec2 lo, Vec2 hi);
 
-  bool empty() const noexcept { return distances_.empty(); }
+  bool empty() const noexcept { return distances_.empty() && window_seed_.empty(); }
   int width() const noexcept { return width_; }    ///< cells of the grid (vertices: width + 1)
   int height() const noexcept { return height_; }
   const Pose2& map_T_grid() const noexcept { return map_T_grid_; }
   /// The margin (m) subtracted from the interpolated vertex distances (see the contract above).
   double interpolation_margin() const noexcept { return margin_m_; }
   /// Exact distance (m, saturated) at grid vertex (i, j), 0 <= i <= width, 0 <= j <= height.
-  double vertex_distance(int i, int j) const noexcept {
-    return distances_[static_cast<std::size_t>(j) * static_cast<std::size_t>(width_ + 1) + static_cast<std::size_t>(i)];
-  }
+  double vertex_distance(int i, int j) const noexcept { return vertex_value(i, j); }
   double resolution() const noexcept { return resolution_; }
   double max_distance() const noexcept { return max_distance_m_; }
+  /// Names the field's content while it is as build() left it: fields with the same non-zero key
+  /// hold the same distances (per-map results derived from a field can be shared by key). 0
+  /// after update_region().
+  std::uint64_t content_key() const noexcept { return content_key_; }
 
   /// Distance (m) from map point p to the nearest obstacle, bilinear between cell samples.
   double distance(Vec2 p) const noexcept;
@@ -63,20 +67,23 @@ class DistanceField {
   double cos_yaw_ = 1.0, sin_yaw_ = 0.0;
   double inv_resolution_ = 0.0;
   double margin_m_ = 0.0;
+  std::uint64_t content_key_ = 0;
   // Exact saturated distances per grid vertex (cell corner), (width+1) x (height+1), row-major,
   // row 0 = min y (the header first said "per cell centre"; vertices make the EDT exact).
   std::vector<float> distances_;
 
-  // The real-time window (LocalClearanceMap) rebuilds a fixed-size field every cycle: it sizes
-  // these buffers once and then recomputes without allocating.
+  // The real-time window (LocalClearanceMap) changes every cycle but is read at a few points
+  // per cycle: it keeps only the vertex seeds (sized once, no allocation afterwards) and
+  // computes a vertex's exact distance when a query reads it, the same value the EDT would give.
   friend class LocalClearanceMap;
   void configure_window(int width, int height, double resolution, double max_distance_m);
   /// cell_obstacle: width x height bytes (non-zero = obstacle). Outside is an obstacle.
-  void rebuild_window(const std::uint8_t* cell_obstacle, const Pose2& map_T_grid) noexcept;
+  void set_window(const std::uint8_t* cell_obstacle, const Pose2& map_T_grid) noexcept;
   void set_geometry(int width, int height, double resolution, const Pose2& map_T_grid, double max_distance_m);
-  std::vector<std::uint8_t> window_seed_;
-  std::vector<double> window_sq_, window_f_, window_d_, window_z_;
-  std::vector<int> window_v_;
+  /// The stored distance at vertex (i, j), or in window mode the exact one from the seeds.
+  float vertex_value(int i, int j) const noexcept;
+  float window_vertex(int i, int j) const noexcept;
+  std::vector<std::uint8_t> window_seed_;  // window mode: (width+1) x (height+1) vertex seeds
 };
 
 }  // namespace walkmate

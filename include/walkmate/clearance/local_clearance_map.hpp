@@ -141,6 +141,14 @@ class LocalClearanceMap {
   std::vector<std::uint8_t> hit_laser_;// per slot: a laser beam (not only a sonar / bumper) marked it
   std::vector<double> first_seen_;   // per slot: stamp of the first hit since the cell was last free
   std::vector<std::uint8_t> mask_;   // window cells, row-major, row 0 = min y
+  // The prior's part of the window, redone only when the window rolls to other cells: per window
+  // cell the prior obstacle, and the Chebyshev distance (cells) to the nearest prior obstacle
+  // capped at kPriorReach + 1 (what near_prior_obstacle() asks, for gaps up to kPriorReach).
+  static constexpr int kPriorReach = 20;
+  void roll_prior() noexcept;
+  std::vector<std::uint8_t> prior_window_, prior_near_, prior_padded_;
+  std::int64_t prior_gx0_ = 0, prior_gy0_ = 0;
+  bool prior_window_valid_ = false;
   std::vector<double> last_laser_stamp_, last_sonar_stamp_;
   double last_contact_stamp_ = 0.0;
   DistanceField field_;
