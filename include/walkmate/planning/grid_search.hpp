@@ -30,7 +30,9 @@ double grid_required_distance(double circumscribed, double margin, double cell_s
 class GridSearch {
  public:
   GridSearch() = default;
-  /// Classifies every cell of `grid` (the geometry the field was built from). Allocates.
+  /// Classifies every cell of `grid` (the geometry the field was built from). Allocates. The
+  /// same classification made before (same field content key, geometry and required distance;
+  /// the last few, process-wide) is copied instead of recomputed.
   GridSearch(const OccupancyGrid& grid, const DistanceField& field, double required_distance);
 
   /// Live obstacles on top of the prior: first restores the cells the previous call changed,
@@ -74,6 +76,7 @@ class GridSearch {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(col);
   }
 
+  void classify(const DistanceField& field);  // mask_, distance_, components_ from the field
   // The cells of start and goal, when both are traversable and in one component.
   bool connected_cells(Vec2 start, Vec2 goal, int& sc, int& sr, int& gc, int& gr) const noexcept;
   std::uint32_t begin_query() const;                        // the query's "reached" stamp
