@@ -163,7 +163,12 @@ double World::map_distance(const Polygon& shape_map, Vec2 centre, double bound_r
   double best = kMaxQueryDistance;
   Vec2 best_point_grid{};
   // Grow the window until the best distance found lies inside it: any cell beyond the window is
-  // farther than its width from the shape.
+  // farther than its width from the shape. A wider pass skips the cells of the one before: they
+  // were pruned against a best that has only shrunk since, or found no better than it.
+  const int width = grid_.width(), height = grid_.height();
+  const Cell* cells = grid_.cells().data();
+  bool scanned = false;
+  int pc0 = 0, pc1 = -1, pr0 = 0, pr1 = -1;  // the previous pass's cells
   for (double window = 0.5;; window *= 2.0) {
     window = std::min(window, kMaxQueryDistance);
     const double reach = bound_r + window;
@@ -171,29 +176,43 @@ double World::map_distance(const Polygon& shape_map, Vec2 centre, double bound_r
     const int c1 = static_cast<int>(std::floor((c.x + reach) / res));
     const int r0 = static_cast<int>(std::floor((c.y - reach) / res));
     const int r1 = static_cast<int>(std::floor((c.y + reach) / res));
+    const auto visit = [&](int col, int row, double cy) {
+      const bool solid = col < 0 || row < 0 || col >= width || row >= height ||
+                         cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(col)] != Cell::free;
+      if (!solid) return;
+      const Vec2 cc{(col + 0.5) * res, cy};
+      // Cheap lower bound first: the cell is at least this far from the shape (squared, with a
+      // margin far above rounding, so it drops only cells the exact bound drops too).
+      const Vec2 dc = cc - c;
+      const double lb_reach = best + bound_r + half_diag + 1e-9;
+      if (dc.x * dc.x + dc.y * dc.y > lb_reach * lb_reach) return;
+      const double lb = norm(dc) - bound_r - half_diag;
+      if (lb >= best) return;
+      const double lb2 = point_polygon_distance(shape, cc) - half_diag;
+      if (lb2 >= best) return;
+      const double x0 = col * res, y0 = row * res;
+      square[0] = {x0, y0};
+      square[1] = {x0 + res, y0};
+      square[2] = {x0 + res, y0 + res};
+      square[3] = {x0, y0 + res};
+      Vec2 on_sq;
+      const double d = polygon_distance(shape, square, &on_sq);
+      if (d < best) {
+        best = d;
+        best_point_grid = on_sq;
+      }
+    };
     for (int row = r0; row <= r1; ++row) {
       const double cy = (row + 0.5) * res;
-      for (int col = c0; col <= c1; ++col) {
-        if (!solid_cell(col, row)) continue;
-        const Vec2 cc{(col + 0.5) * res, cy};
-        // Cheap lower bound first: the cell is at least this far from the shape.
-        const double lb = norm(cc - c) - bound_r - half_diag;
-        if (lb >= best) continue;
-        const double lb2 = point_polygon_distance(shape, cc) - half_diag;
-        if (lb2 >= best) continue;
-        const double x0 = col * res, y0 = row * res;
-        square[0] = {x0, y0};
-        square[1] = {x0 + res, y0};
-        square[2] = {x0 + res, y0 + res};
-        square[3] = {x0, y0 + res};
-        Vec2 on_sq;
-        const double d = polygon_distance(shape, square, &on_sq);
-        if (d < best) {
-          best = d;
-          best_point_grid = on_sq;
-        }
+      if (scanned && row >= pr0 && row <= pr1) {
+        for (int col = c0; col < pc0; ++col) visit(col, row, cy);
+        for (int col = std::max(pc1 + 1, c0); col <= c1; ++col) visit(col, row, cy);
+      } else {
+        for (int col = c0; col <= c1; ++col) visit(col, row, cy);
       }
     }
+    scanned = true;
+    pc0 = c0, pc1 = c1, pr0 = r0, pr1 = r1;
     if (best <= window || window >= kMaxQueryDistance) break;
   }
   if (nearest) *nearest = map_T_grid.transform(best_point_grid);
