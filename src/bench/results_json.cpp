@@ -65,6 +65,8 @@ json row_json(const ScenarioResult& r) {
     j["seed"] = r.seed;
     j["steps"] = m.steps;
     j["wall_s"] = num(r.wall_s);
+    // Simulated seconds per wall second of this run (controller set-up, simulation, its pictures).
+    j["sim_speed"] = num(r.wall_s > 0.0 ? m.time_s / r.wall_s : std::nan(""));
     if (!r.picture.empty()) j["picture"] = r.picture;
   }
   return j;
