@@ -89,10 +89,24 @@ GridSearch::GridSearch(const OccupancyGrid& grid, const DistanceField& field, do
   if (const std::shared_ptr<const Classification> c = made.find(grid, field, required_distance)) {
     mask_ = c->mask, distance_ = c->distance, components_ = c->components;
     traversable_count_ = c->traversable_count;
+    pad_mask();
     return;
   }
   classify(field);
+  pad_mask();
   made.store(grid, field, required_distance, Classification{mask_, distance_, components_, traversable_count_});
+}
+
+void GridSearch::pad_mask() {
+  const auto stride = static_cast<std::size_t>(width_ + 2);
+  padded_.assign(stride * static_cast<std::size_t>(height_ + 2), 0);
+  for (int r = 0; r < height_; ++r)
+    std::copy_n(mask_.data() + index(0, r), width_, padded_.data() + static_cast<std::size_t>(r + 1) * stride + 1);
+}
+
+void GridSearch::set_mask(std::size_t i, std::uint8_t v) noexcept {
+  mask_[i] = v;
+  padded_[(i / static_cast<std::size_t>(width_) + 1) * static_cast<std::size_t>(width_ + 2) + i % static_cast<std::size_t>(width_) + 1] = v;
 }
 
 void GridSearch::classify(const DistanceField& field) {
@@ -136,7 +150,7 @@ void GridSearch::classify(const DistanceField& field) {
 void GridSearch::set_live(const DistanceField* live, Vec2 lo, Vec2 hi) {
   for (auto it = patched_.rbegin(); it != patched_.rend(); ++it) {
     traversable_count_ += static_cast<std::size_t>(it->mask) - static_cast<std::size_t>(mask_[it->index]);
-    mask_[it->index] = it->mask, distance_[it->index] = it->distance;
+    set_mask(it->index, it->mask), distance_[it->index] = it->distance;
   }
   patched_.clear();
   if (live == nullptr || live->empty() || lo.x > hi.x || lo.y > hi.y || width_ == 0) return;
@@ -159,7 +173,7 @@ void GridSearch::set_live(const DistanceField* live, Vec2 lo, Vec2 hi) {
       patched_.push_back({i, mask_[i], distance_[i]});
       distance_[i] = static_cast<float>(d);
       if (mask_[i] != 0 && d < required_) {
-        mask_[i] = 0;
+        set_mask(i, 0);
         --traversable_count_;
       }
     }

@@ -26,7 +26,11 @@ GridPath GridSearch::jump_point_search(Vec2 start, Vec2 goal) const {
     const double dx = std::abs(dc), dy = std::abs(dr);
     return res * (std::max(dx, dy) + (diagonal - 1.0) * std::min(dx, dy));
   };
-  const auto open = [&](int c, int r) { return traversable(c, r); };
+  // traversable(c, r), for -1 <= c <= width and -1 <= r <= height (the padded mask's border):
+  // every scan stops at the first untraversable cell, and looks one cell aside.
+  const std::uint8_t* inner = padded_.data() + (width_ + 2) + 1;
+  const std::ptrdiff_t stride = width_ + 2;
+  const auto open = [inner, stride](int c, int r) { return inner[r * stride + c] != 0; };
 
   // Whether a straight scan from (c, r) (inclusive) along (dc, dr) meets the goal or a cell
   // with a forced neighbour. Only asked by the diagonal scan: its position is not needed.
