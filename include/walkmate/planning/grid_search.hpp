@@ -30,7 +30,9 @@ double grid_required_distance(double circumscribed, double margin, double cell_s
 class GridSearch {
  public:
   GridSearch() = default;
-  /// Classifies every cell of `grid` (the geometry the field was built from). Allocates.
+  /// Classifies every cell of `grid` (the geometry the field was built from). Allocates. The
+  /// same classification made before (same field content key, geometry and required distance;
+  /// the last few, process-wide) is copied instead of recomputed.
   GridSearch(const OccupancyGrid& grid, const DistanceField& field, double required_distance);
 
   /// Live obstacles on top of the prior: first restores the cells the previous call changed,
@@ -74,6 +76,9 @@ class GridSearch {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(col);
   }
 
+  void classify(const DistanceField& field);  // mask_, distance_, components_ from the field
+  void pad_mask();                            // padded_ from mask_
+  void set_mask(std::size_t i, std::uint8_t v) noexcept;  // mask_[i] and its padded_ cell
   // The cells of start and goal, when both are traversable and in one component.
   bool connected_cells(Vec2 start, Vec2 goal, int& sc, int& sr, int& gc, int& gr) const noexcept;
   std::uint32_t begin_query() const;                        // the query's "reached" stamp
@@ -82,6 +87,9 @@ class GridSearch {
   OccupancyGrid grid_;               // geometry only (cells kept for world_to_cell)
   int width_ = 0, height_ = 0;
   std::vector<std::uint8_t> mask_;   // 1 = traversable
+  // mask_ with a border of untraversable cells, (width + 2) x (height + 2): the jump point
+  // search's scans read it without bounds checks (they never go further than the border).
+  std::vector<std::uint8_t> padded_;
   std::vector<float> distance_;      // field distance at each cell centre (m)
   std::vector<int> components_;      // per cell, -1 = not traversable
   std::size_t traversable_count_ = 0;
