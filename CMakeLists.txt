@@ -51,4 +51,10 @@ if(WALKMATE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The robot side: the ROS-free naoqi_driver adapter, and the ROS 1 node when ROS 1 is found.
+add_subdirectory(ros)
+if(WALKMATE_BUILD_TESTS)
+  add_subdirectory(examples)
+endif()
+
 include(WalkmateInstall)

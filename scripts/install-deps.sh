@@ -11,6 +11,11 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev   # sanitizer and libFuzzer builds (reliability checks)
+  # ROS 1 (Debian's ros-*): the walkmate_ros node, walkmate-bench run --bag and the ros_ tests
+  # (roscore, rosbag play/filter, roslaunch); about 140 packages, ~70 s of apt on a fresh machine.
+  ros-core libroscpp-dev librosbag-dev python3-rosbag libtf2-ros-dev libtopic-tools-dev
+  libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev
+  libdiagnostic-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev libros-rosgraph-msgs-dev
 )
 
 missing=()

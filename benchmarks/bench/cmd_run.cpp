@@ -12,6 +12,9 @@
 #include "commands.hpp"
 #include "walkmate/bench/runner.hpp"
 #include "walkmate/scenario/scenario.hpp"
+#ifdef WALKMATE_HAVE_ROSBAG
+#include "walk_bag.hpp"
+#endif
 
 namespace walkmate::bench {
 
@@ -75,7 +78,20 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--jobs,-j", *jobs, "scenario files run in parallel")->check(CLI::Range(1, 256));
   cmd->add_option("--controller", *controllers, "controllers to run each scenario with (default: per mode)");
   cmd->add_option("--seeds", *seeds, "runs per scenario, with seeds seed, seed + 1, ... (default 1)")->check(CLI::Range(1, 1000));
-  cmd->callback([=] { *exit_code = run_suite(*paths, *out, *jobs, *controllers, *seeds); });
+  auto bag = std::make_shared<std::string>();
+  cmd->add_option("--bag", *bag, "write the first scenario's walk as a rosbag with Pepper's topics (needs ROS 1)");
+  cmd->callback([=] {
+    if (!bag->empty()) {
+#ifdef WALKMATE_HAVE_ROSBAG
+      *exit_code = write_walk_bag(paths->front(), controllers->empty() ? "" : controllers->front(), *bag);
+#else
+      std::fprintf(stderr, "error: --bag %s: walkmate-bench was built without ROS 1 (scripts/install-deps.sh)\n", bag->c_str());
+      *exit_code = 2;
+#endif
+      return;
+    }
+    *exit_code = run_suite(*paths, *out, *jobs, *controllers, *seeds);
+  });
 }
 
 }  // namespace walkmate::bench
