@@ -16,6 +16,7 @@ PACKAGES=(
   ros-core libroscpp-dev librosbag-dev python3-rosbag libtf2-ros-dev libtopic-tools-dev
   libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev
   libdiagnostic-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev libros-rosgraph-msgs-dev
+  python3-std-srvs python3-geometry-msgs python3-diagnostic-msgs   # rosservice/rostopic on them
 )
 
 missing=()

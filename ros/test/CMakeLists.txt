@@ -20,3 +20,8 @@ set_tests_properties(ros_bag_replay_matches_step ros_stale_laser_safe_stop ros_t
   FIXTURES_REQUIRED ros_bag RUN_SERIAL TRUE TIMEOUT 240 LABELS ros
   ENVIRONMENT "PLANNING_SEED=4;STALE_FROM=8.0")
 add_dependencies(ros_replay_check walkmate_ros)
+# The robot's case on the wall clock (no bag, nothing publishing): walkmate.launch holds still.
+add_test(NAME ros_node_waits_for_inputs COMMAND ${replay} wallclock - ${WALKMATE_ROS_PACKAGE_DIR}
+  $<TARGET_FILE:ros_replay_check> --timeout 60)
+set_tests_properties(ros_node_waits_for_inputs PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS ros
+  ENVIRONMENT "MAP_YAML=${PROJECT_SOURCE_DIR}/maps/aaf_care_home.yaml")

@@ -5,6 +5,8 @@
 //   stale        the lasers stop at --stale-from (the bag was cut there): the node reports
 //                input_stale_laser within the laser timeout plus a laser period and two cycles,
 //                its command never speeds up after that and reaches zero, and stays stopped;
+//   wallclock    no inputs, the wall clock (the robot before naoqi_driver is up): /cmd_vel holds
+//                zero at 50 Hz, the status names the missing topics, ~lock answers;
 //   services     the therapist's services: lock stops the walk (status locked, zero command),
 //                unlock resumes it, reset_latch answers, designate_nearest refuses in assisted
 //                mode.
@@ -58,6 +60,54 @@ void fail(const std::string& what) {
 
 double speed(const Cycle& c) { return std::hypot(c.vx, c.vy); }
 
+/// The robot's case: the node on the wall clock with none of its inputs publishing. It must hold
+/// still at 50 Hz, say what it waits for, and answer the therapist.
+int check_wall_clock(double timeout) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::vector<geometry_msgs::Twist> commands;
+  std::string waiting;
+  ros::Subscriber cmd = nh.subscribe<geometry_msgs::Twist>("/cmd_vel", 1000, [&](const geometry_msgs::Twist::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    commands.push_back(*m);
+  });
+  ros::Subscriber status = nh.subscribe<diagnostic_msgs::DiagnosticStatus>("/walkmate/status", 1000,
+      [&](const diagnostic_msgs::DiagnosticStatus::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (status_of(*m) == "waiting_for_inputs") waiting = m->message;
+      });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+  while (ros::WallTime::now() < deadline && (cmd.getNumPublishers() == 0 || status.getNumPublishers() == 0)) {
+    ros::WallDuration(0.05).sleep();
+  }
+  ros::WallDuration(1.0).sleep();  // the connections settle
+  std::size_t before = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    before = commands.size();
+  }
+  ros::WallDuration(4.0).sleep();
+  std_srvs::SetBool unlock;
+  unlock.request.data = false;
+  const bool unlocked = ros::service::call("/walkmate/lock", unlock) && unlock.response.success;
+  spinner.stop();
+  std::lock_guard<std::mutex> lock(mutex);
+  const double rate = static_cast<double>(commands.size() - before) / 4.0;
+  bool all_zero = true;
+  for (const auto& c : commands) all_zero = all_zero && c.linear.x == 0.0 && c.linear.y == 0.0 && c.angular.z == 0.0;
+  std::printf("wallclock: /cmd_vel at %.1f Hz, all zero: %s; status: %s\n", rate, all_zero ? "yes" : "no", waiting.c_str());
+  if (rate < 40.0 || rate > 60.0) fail("/cmd_vel at " + std::to_string(rate) + " Hz on the wall clock, expected 50");
+  if (!all_zero) fail("a command other than zero without inputs");
+  if (waiting.find("joint_states") == std::string::npos || waiting.find("laser_front") == std::string::npos) {
+    fail("the waiting status does not name the missing topics: '" + waiting + "'");
+  }
+  if (!unlocked) fail("~lock(false) failed");
+  std::printf("%s\n", failures == 0 ? "PASS" : "FAILED");
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -76,6 +126,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (mode == "wallclock") return check_wall_clock(timeout);
   if (bag_path.empty()) {
     std::fprintf(stderr, "--bag is required\n");
     return 2;

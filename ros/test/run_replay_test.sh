@@ -2,7 +2,8 @@
 # A ros_ test: a real roscore on a free port, the node and rosbag play through replay.launch,
 # and ros_replay_check watching the node. Everything it starts is stopped at exit.
 #   run_replay_test.sh MODE BAG PACKAGE_DIR CHECKER [CHECKER ARGS...]
-#   MODE: equivalence | stale (the bag is cut at STALE_FROM s, lasers only) | services
+#   MODE: equivalence | stale (the bag is cut at STALE_FROM s, lasers only) | services |
+#         wallclock (no bag: walkmate.launch on the wall clock with MAP_YAML, nothing publishing)
 set -euo pipefail
 mode=$1 bag=$2 package_dir=$3 checker=$4
 shift 4
@@ -37,20 +38,24 @@ for i in $(seq 300); do
   sleep 0.1
 done
 
+play_bag="$bag"
 if [ "$mode" = stale ]; then
   cut=$(python3 -c "print(1000.0 + float('${STALE_FROM:?STALE_FROM is required in stale mode}'))")
   rosbag filter "$bag" "$work/cut.bag" "not topic.startswith('/naoqi_driver/laser') or t.to_sec() < $cut" > "$work/filter.log" 2>&1
   play_bag="$work/cut.bag"
   set -- "$@" --stale-from "$STALE_FROM"
-else
-  play_bag="$bag"
 fi
 
 setsid "$checker" --bag "$bag" --mode "$mode" "$@" > "$work/check.log" 2>&1 &
 checker_pid=$!
 pids+=($checker_pid)
-setsid roslaunch "$package_dir/walkmate/launch/replay.launch" bag:="$play_bag" planning_seed:="${PLANNING_SEED:-0}" \
-  > "$work/roslaunch.log" 2>&1 &
+if [ "$mode" = wallclock ]; then
+  setsid roslaunch "$package_dir/walkmate/launch/walkmate.launch" map_yaml:="${MAP_YAML:?MAP_YAML is required in wallclock mode}" \
+    > "$work/roslaunch.log" 2>&1 &
+else
+  setsid roslaunch "$package_dir/walkmate/launch/replay.launch" bag:="$play_bag" planning_seed:="${PLANNING_SEED:-0}" \
+    > "$work/roslaunch.log" 2>&1 &
+fi
 launch_pid=$!
 pids+=($launch_pid)
 # The checker decides; roslaunch ending first (the bag over, or a launch error) leaves it 15 s.
