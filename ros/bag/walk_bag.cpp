@@ -1,5 +1,6 @@
 #include "walk_bag.hpp"
 
+#include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -115,7 +116,8 @@ std::string topic_suffix(const std::string& name) {
   return p == std::string::npos ? name : name.substr(p + 1);
 }
 
-void write_cycles(rosbag::Bag& bag, const CycleRecorder& rec, const SensorLayout& layout, const OccupancyGrid& map) {
+void write_cycles(rosbag::Bag& bag, const CycleRecorder& rec, const SensorLayout& layout, const OccupancyGrid& map,
+                  ControlMode mode) {
   const std::int64_t t0 = bag_ns(0.0);
   bag.write("/map", rosmsg::from_ns(t0), map_message(map, t0), latched<nav_msgs::OccupancyGrid>());
   tf2_msgs::TFMessage statics;
@@ -188,6 +190,15 @@ void write_cycles(rosbag::Bag& bag, const CycleRecorder& rec, const SensorLayout
       bag.write("/tf", rosmsg::from_ns(ns), tf);
     }
 
+    if (changed(prev.person, in.person)) {  // follow mode: the therapist's designation at the start
+      geometry_msgs::PointStamped p;
+      p.header.stamp = rosmsg::from_ns(bag_ns(in.person.stamp));
+      p.header.frame_id = "map";
+      p.point.x = in.person.value.position.x;
+      p.point.y = in.person.value.position.y;
+      bag.write("/walkmate/person", p.header.stamp, p);
+    }
+
     // What the in-process step answered to this input.
     const std::int64_t now_ns = bag_ns(in.now);
     geometry_msgs::TwistStamped cmd;
@@ -197,7 +208,7 @@ void write_cycles(rosbag::Bag& bag, const CycleRecorder& rec, const SensorLayout
     cmd.twist.linear.y = c.out.command.vy;
     cmd.twist.angular.z = c.out.command.omega;
     bag.write("/walkmate/reference/cmd_vel_stamped", cmd.header.stamp, cmd);
-    bag.write("/walkmate/reference/status", cmd.header.stamp, rosmsg::to_ros(naoqi::status_report(c.out, ControlMode::assisted), "walkmate: control"));
+    bag.write("/walkmate/reference/status", cmd.header.stamp, rosmsg::to_ros(naoqi::status_report(c.out, mode), "walkmate: control"));
     prev = in;
     first = false;
   }
@@ -218,7 +229,9 @@ int write_walk_bag(const std::string& scenario_file, const std::string& controll
     const std::filesystem::path parent = std::filesystem::path(bag_path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
     rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
-    write_cycles(bag, rec, simulation.config().layout, simulation.prior_map());
+    const ControlMode mode = s.mode == Mode::follow ? ControlMode::follow
+                             : s.mode == Mode::non_assisted ? ControlMode::non_assisted : ControlMode::assisted;
+    write_cycles(bag, rec, simulation.config().layout, simulation.prior_map(), mode);
     bag.close();
     std::printf("bag: %s: %s with %s, %zu cycles (%.2f s), %d collisions, %s\n", bag_path.c_str(), s.name.c_str(),
                 name.c_str(), rec.cycles().size(), log.end_time, log.collisions,
