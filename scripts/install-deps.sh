@@ -16,6 +16,12 @@ PACKAGES=(
   libpng-dev                    # PNG map images
   doxygen                       # the API reference (cmake --build build --target docs)
   librsvg2-bin fonts-dejavu-core  # rsvg-convert: the session summary's picture rendered in a test
+  # ROS 1 (Debian's ros-*): the walkmate_ros node, walkmate-bench run --bag and the ros_ tests
+  # (roscore, rosbag play/filter, roslaunch); about 140 packages, ~70 s of apt on a fresh machine.
+  ros-core libroscpp-dev librosbag-dev python3-rosbag libtf2-ros-dev libtopic-tools-dev
+  libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev
+  libdiagnostic-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev libros-rosgraph-msgs-dev
+  python3-std-srvs python3-geometry-msgs python3-diagnostic-msgs   # rosservice/rostopic on them
 )
 
 missing=()
