@@ -28,7 +28,7 @@ set(WALKMATE_FUZZ_HARNESSES
   "carmen_log:perception"
   "patient_profile:intent"
   "personal_state:intent"
-  "planner_config:control"
+  "planner_config:controller"
   "sensor_layout:perception"
   "pedestrian_tracks:scenario"
   "control_step:controller,body")

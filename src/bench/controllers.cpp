@@ -40,27 +40,24 @@ BaselineConfig baseline_config(const ControllerSetup& setup) {
   BaselineConfig c;
   c.limits.max_speed = setup.scenario.limits.max_speed;
   c.limits.max_accel = setup.scenario.limits.max_accel;
-  c.intent.limits = c.limits;
   c.intent.supervision.start_locked = false;
   c.profile = profile_for(setup.scenario);
   c.layout = setup.layout;
-  c.follower.follow.max_speed_mps = c.limits.max_speed;
   return c;
 }
 
 SharedControllerConfig blend_config(const ControllerSetup& setup) {
-  const BaselineConfig b = baseline_config(setup);
   SharedControllerConfig c;
   switch (setup.scenario.mode) {
     case Mode::assisted: c.mode = ControlMode::assisted; break;
     case Mode::non_assisted: c.mode = ControlMode::non_assisted; break;
     case Mode::follow: c.mode = ControlMode::follow; break;
   }
-  c.planner.limits = b.limits;
-  c.intent = b.intent;
-  c.patient = b.profile;
-  c.layout = b.layout;
-  c.follower = b.follower;
+  c.planner.limits.max_speed = setup.scenario.limits.max_speed;
+  c.planner.limits.max_accel = setup.scenario.limits.max_accel;
+  c.intent.supervision.start_locked = false;
+  c.patient = profile_for(setup.scenario);
+  c.layout = setup.layout;
   // The simulation runs faster than real time: plan inline at 5 Hz of simulated time, so that
   // every run is deterministic and sees the planner as a robot would (see SharedControllerConfig).
   c.inline_planning = true;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "clearance/clearance_fields.hpp"
 #include "walkmate/core/error.hpp"
 
 namespace walkmate {
@@ -15,12 +16,6 @@ std::vector<Vec2> pepper_shell_polygon() {
 }
 
 namespace {
-
-std::string bad(const std::string& key, double value, const std::string& rule) {
-  std::ostringstream s;
-  s << "footprint." << key << " = " << value << ": " << rule;
-  return s.str();
-}
 
 // Mitred outward offset of a convex counter-clockwise polygon.
 std::vector<Vec2> inflate(const std::vector<Vec2>& v, double r) {
@@ -40,33 +35,7 @@ std::vector<Vec2> inflate(const std::vector<Vec2>& v, double r) {
 
 }  // namespace
 
-std::string check(const FootprintConfig& c) {
-  const auto n = c.vertices.size();
-  if (n < 3 || n > static_cast<std::size_t>(kMaxFootprintVertices)) {
-    return bad("vertices.size", static_cast<double>(n), "must be in [3, 32]");
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_finite(c.vertices[i])) return bad("vertices[" + std::to_string(i) + "].x", c.vertices[i].x, "must be finite");
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = c.vertices[i], b = c.vertices[(i + 1) % n], d = c.vertices[(i + 2) % n];
-    if (norm(b - a) < 1e-4) return bad("vertices[" + std::to_string(i) + "]", norm(b - a), "repeated vertex");
-    if (cross(b - a, d - b) <= 0.0) {
-      return bad("vertices[" + std::to_string((i + 1) % n) + "]", cross(b - a, d - b),
-                 "the polygon must be strictly convex and counter-clockwise");
-    }
-    // The base origin must be strictly inside (the field-based culling measures from it).
-    if (cross(b - a, Vec2{} - a) <= 0.0) {
-      return bad("vertices[" + std::to_string(i) + "]", a.x, "the base origin must lie strictly inside the polygon");
-    }
-  }
-  if (!std::isfinite(c.z_min_m) || c.z_min_m < 0.0) return bad("z_min", c.z_min_m, "must be finite and >= 0");
-  if (!std::isfinite(c.z_max_m) || c.z_max_m <= c.z_min_m) return bad("z_max", c.z_max_m, "must be finite and > z_min");
-  if (!std::isfinite(c.inflation_m) || c.inflation_m < 0.0 || c.inflation_m > 0.3) {
-    return bad("inflation", c.inflation_m, "must be in [0, 0.3] m");
-  }
-  return {};
-}
+std::string check(const FootprintConfig& c) { return schema::check_fields(c, "footprint"); }
 
 Footprint::Footprint() : Footprint(FootprintConfig{}) {}
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "clearance/cell_queries.hpp"
+#include "clearance/clearance_fields.hpp"
 #include "walkmate/core/error.hpp"
 
 namespace walkmate {
@@ -21,25 +22,7 @@ std::int64_t key_of(std::int64_t gx, std::int64_t gy) noexcept {
 std::int64_t floor_cell(double v) noexcept { return static_cast<std::int64_t>(std::floor(std::clamp(v, -1e12, 1e12))); }
 }  // namespace
 
-std::string check(const LocalClearanceConfig& c) {
-  std::ostringstream s;
-  if (!(c.resolution_m >= 0.01 && c.resolution_m <= 0.5)) {
-    s << "local_clearance.resolution = " << c.resolution_m << ": must be in [0.01, 0.5] m";
-  } else if (!(c.size_m >= 1.0 && c.size_m <= 40.0) || c.size_m / c.resolution_m > 1000.0) {
-    s << "local_clearance.size = " << c.size_m << ": must be in [1, 40] m and at most 1000 cells";
-  } else if (!(c.hit_lifetime_s > 0.0 && c.hit_lifetime_s <= 600.0)) {
-    s << "local_clearance.hit_lifetime = " << c.hit_lifetime_s << ": must be in (0, 600] s";
-  } else if (!(c.unmapped_recent_s > 0.0 && c.unmapped_recent_s <= c.hit_lifetime_s)) {
-    s << "local_clearance.unmapped_recent = " << c.unmapped_recent_s << ": must be in (0, hit_lifetime] s";
-  } else if (!(c.unmapped_prior_gap_m >= 0.0 && c.unmapped_prior_gap_m <= 1.0)) {
-    s << "local_clearance.unmapped_prior_gap = " << c.unmapped_prior_gap_m << ": must be in [0, 1] m";
-  } else if (!(c.query_range_m > 0.0 && c.query_range_m + 0.3 + c.resolution_m <= 0.5 * c.size_m)) {
-    s << "local_clearance.query_range = " << c.query_range_m << ": must be > 0 and <= size / 2 - 0.3 m - 1 cell";
-  } else if (!(c.field_max_distance_m > c.query_range_m && c.field_max_distance_m <= c.size_m)) {
-    s << "local_clearance.field_max_distance = " << c.field_max_distance_m << ": must be > query_range and <= size";
-  }
-  return s.str();
-}
+std::string check(const LocalClearanceConfig& c) { return schema::check_fields(c, "local_clearance"); }
 
 void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Footprint& footprint,
                                   const SensorLayout& layout, const OccupancyGrid* prior) {

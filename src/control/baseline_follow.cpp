@@ -5,7 +5,7 @@ namespace walkmate {
 
 void FollowReactiveController::configure(const BaselineConfig& config, const OccupancyGrid& prior_map) {
   config_ = config;
-  follower_.configure(config.layout, config.follower);
+  follower_.configure(config.layout, config.follower, config.limits);
   clearance_.configure(prior_map, config);
   follower_.set_geometry(Footprint(config.footprint), clearance_.prior_field());
   law_ = ComplianceLaw(config.compliance);

@@ -15,24 +15,11 @@
 
 namespace walkmate {
 
-const char* to_string(ControlMode m) noexcept {
-  switch (m) {
-    case ControlMode::assisted: return "assisted";
-    case ControlMode::non_assisted: return "non_assisted";
-    case ControlMode::follow: return "follow";
-  }
-  return "?";
-}
 
 namespace {
 constexpr double kTurnHorizonS = 0.5;  // how far ahead a turn's sweep is checked (s)
 }  // namespace
 
-BlendConfig shared_blend_defaults() {
-  BlendConfig b;
-  b.lateral_correction_mps = 0.05;
-  return b;
-}
 
 namespace {
 
@@ -105,79 +92,12 @@ void nearer_tracked_passer_by(const Follower& follower, const FollowerConfig& co
   }
 }
 
-// R_c's parameters: the planner's, with follow mode's own midpoint (FollowerConfig).
-ComplianceParams effective_compliance(const SharedControllerConfig& c) {
-  ComplianceParams p = c.planner.compliance;
-  if (c.mode == ControlMode::follow) p.midpoint_m = c.follower.compliance_midpoint_m;
-  return p;
-}
-
-// The blend sees the planner-level limits and the patient's options; one source of truth each.
-BlendConfig effective_blend(const SharedControllerConfig& c) {
-  BlendConfig b = c.blend;
-  b.limits = c.planner.limits;
-  b.compliance = effective_compliance(c);
-  b.stop_distance_m = c.planner.control.stop_distance_m;
-  if (c.mode == ControlMode::follow) {
-    // No contact: the patient's push mapping does not apply; the follow law moves the base
-    // sideways and backwards as the person's pace and place require.
-    b.allow_backward = true;
-    b.reversed = false;
-    b.allow_lateral = true;
-    b.stop_leave_angle_rad = c.follower.stop_leave_angle_rad;
-    return b;
-  }
-  b.allow_backward = c.patient.backward;
-  b.reversed = c.patient.reversed;
-  b.allow_lateral = c.patient.east_west == intent::EastWest::lateral;
-  // East/west turns the robot; it may still slide a little on its own along a wall it passes.
-  return b;
-}
-
-// Pushed at the front shoulders, the base drives reversed: its paths face backwards.
-double travel_yaw_offset(const SharedControllerConfig& c) {
-  return c.mode != ControlMode::follow && c.patient.reversed ? kPi : 0.0;
-}
-
-PlanningConfig effective_planning(const SharedControllerConfig& c) {
-  PlanningConfig p = c.planning;
-  p.travel_yaw_offset = travel_yaw_offset(c);
-  return p;
-}
-
-SafetyConfig effective_safety(const SharedControllerConfig& c) {
-  SafetyConfig s = c.safety;
-  s.limits = c.planner.limits;
-  s.stop_distance_m = c.planner.control.stop_distance_m;
-  s.nominal_dt_s = 1.0 / c.planner.control.rate_hz;
-  s.sonar_count = static_cast<int>(c.layout.sonars.size());
-  return s;
-}
-
 }  // namespace
 
-std::string check(const SharedControllerConfig& c) {
-  if (std::string e = check(c.planner); !e.empty()) return e;
-  if (std::string e = check(c.layout); !e.empty()) return e;
-  if (std::string e = check(c.footprint); !e.empty()) return e;
-  if (!(c.inline_planning_period_s > 0.0 && c.inline_planning_period_s <= 10.0)) {
-    return "controller.inline_planning_period_s = " + std::to_string(c.inline_planning_period_s) + ": must be in (0, 10] s";
-  }
-  if (std::string e = check(c.clearance); !e.empty()) return e;
-  if (std::string e = intent::check(c.patient); !e.empty()) return e;
-  if (std::string e = check(effective_blend(c)); !e.empty()) return e;
-  if (std::string e = check(effective_safety(c)); !e.empty()) return e;
-  if (c.use_planner) {
-    if (std::string e = check(c.planning); !e.empty()) return e;
-  }
-  if (c.mode == ControlMode::follow) {
-    if (std::string e = check(c.follower); !e.empty()) return e;
-  }
-  return {};
-}
 
 struct SharedController::Impl {
   SharedControllerConfig config;
+  PartConfigs parts;  // what the parts were configured with, built from config
   bool configured = false;
   std::shared_ptr<const OccupancyGrid> prior;
   ComplianceLaw law;
@@ -208,9 +128,10 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
   m.configured = false;
   m.config = config;
   m.prior = std::move(prior_map);
-  m.law = ComplianceLaw(effective_compliance(config));
-  if (std::string e = m.safety.configure(effective_safety(config)); !e.empty()) throw InputError("", "", "", e);
-  if (std::string e = m.blender.configure(effective_blend(config)); !e.empty()) throw InputError("", "", "", e);
+  m.parts = part_configs(config);
+  m.law = ComplianceLaw(m.parts.compliance);
+  if (std::string e = m.safety.configure(m.parts.safety); !e.empty()) throw InputError("", "", "", e);
+  if (std::string e = m.blender.configure(m.parts.blend); !e.empty()) throw InputError("", "", "", e);
   m.footprint = Footprint(config.footprint);
   m.clearance.configure(config.clearance, m.footprint, config.layout, m.prior.get());
   // One distance field of the prior map, for the planner and the follow law's places.
@@ -220,14 +141,14 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
     field->build(*m.prior, true, 5.0);
   }
   if (config.mode == ControlMode::follow) {
-    m.follower.configure(config.layout, config.follower);
+    m.follower.configure(config.layout, config.follower, config.planner.limits);
     m.follower.set_geometry(m.footprint, field);
   } else {
-    m.intent.configure(config.intent, config.patient);
+    m.intent.configure(m.parts.intent, config.patient);
   }
   m.corridor = Corridor{};
   if (config.use_planner && m.prior) {
-    m.planner.configure(effective_planning(config));
+    m.planner.configure(m.parts.planning);
     m.planner.set_map(m.prior, field);
     if (config.inline_planning) {
       m.planner.start_inline();
@@ -249,7 +170,7 @@ void SharedController::set_route(const std::vector<Vec2>& route) {
     const Vec2 to = i == 0 && route.size() > 1 ? route[1] : route[i];
     const Vec2 d = to - from;
     const double travel = squared_norm(d) > 0 ? std::atan2(d.y, d.x) : 0.0;
-    poses.push_back(Pose2{route[i].x, route[i].y, wrap_angle(travel + travel_yaw_offset(impl_->config))});
+    poses.push_back(Pose2{route[i].x, route[i].y, wrap_angle(travel + impl_->parts.planning.travel_yaw_offset)});
   }
   impl_->planner.set_route(std::move(poses));
 }
@@ -478,6 +399,7 @@ int SharedController::designate_nearest_person_behind(const Pose2& map_T_base, d
 }
 
 const SharedControllerConfig& SharedController::config() const noexcept { return impl_->config; }
+const PartConfigs& SharedController::parts() const noexcept { return impl_->parts; }
 intent::IntentEstimator& SharedController::intent() noexcept { return impl_->intent; }
 const Corridor& SharedController::corridor() const noexcept { return impl_->corridor; }
 const StepDetails& SharedController::details() const noexcept { return impl_->details; }

@@ -1,8 +1,9 @@
 #include "walkmate/core/compliance.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/core_fields.hpp"
 
 namespace walkmate {
 
@@ -13,28 +14,9 @@ double log_c_plus_exp(double c, double z) {
   return std::log(c + std::exp(z));
 }
 
-std::string bad(const char* name, double value, const char* rule) {
-  std::ostringstream s;
-  s << "compliance." << name << " = " << value << ": " << rule;
-  return s.str();
-}
 }  // namespace
 
-std::string check(const ComplianceParams& p) {
-  const struct {
-    const char* name;
-    double value;
-  } all[] = {{"lower", p.lower}, {"upper", p.upper}, {"c", p.c},
-             {"v", p.v},         {"midpoint_m", p.midpoint_m}, {"growth", p.growth}};
-  for (const auto& f : all) {
-    if (!std::isfinite(f.value)) return bad(f.name, f.value, "must be a finite number");
-  }
-  if (p.v <= 0.0) return bad("v", p.v, "must be > 0");
-  if (p.c <= 0.0) return bad("c", p.c, "must be > 0");
-  if (p.growth <= 0.0) return bad("growth", p.growth, "must be > 0 (compliance must rise with distance)");
-  if (p.upper < p.lower) return bad("upper", p.upper, "must be >= lower (K >= A)");
-  return {};
-}
+std::string check(const ComplianceParams& p) { return schema::check_fields(p, "compliance"); }
 
 ComplianceLaw::ComplianceLaw(const ComplianceParams& p) : p_(p) {
   const std::string problem = check(p);

@@ -241,6 +241,19 @@ std::vector<double> Fields::numbers(const std::string& key, std::size_t length) 
   return out;
 }
 
+std::vector<std::pair<double, double>> Fields::pairs(const std::string& key) const {
+  const YAML::Node n = require(key);
+  if (!n.IsSequence()) fail_at(n, key, describe(n), "expected a list of [x, y] pairs");
+  std::vector<std::pair<double, double>> out;
+  out.reserve(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    if (!n[i].IsSequence() || n[i].size() != 2) fail_at(n[i], item, describe(n[i]), "expected [x, y]");
+    out.emplace_back(to_number(n[i][0], item + ".x"), to_number(n[i][1], item + ".y"));
+  }
+  return out;
+}
+
 Fields Fields::map(const std::string& key) const {
   const YAML::Node n = require(key);
   if (!n.IsMap()) fail_at(n, key, describe(n), "expected a map of keys");

@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "walkmate/core/error.hpp"
@@ -52,6 +53,8 @@ class Fields {
                      std::initializer_list<const char*> options) const;
   /// A sequence of finite numbers, with an optional required length (0: any).
   std::vector<double> numbers(const std::string& key, std::size_t length = 0) const;
+  /// A sequence of [x, y] pairs of finite numbers.
+  std::vector<std::pair<double, double>> pairs(const std::string& key) const;
 
   Fields map(const std::string& key) const;
   std::optional<Fields> optional_map(const std::string& key) const;

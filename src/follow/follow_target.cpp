@@ -5,16 +5,11 @@
 #include <sstream>
 
 #include "walkmate/core/error.hpp"
+#include "follow/follow_fields.hpp"
 
 namespace walkmate {
 
 namespace {
-std::string bad(const char* key, double value, const char* rule) {
-  std::ostringstream s;
-  s << "follow." << key << " = " << value << ": " << rule;
-  return s.str();
-}
-bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 // How far to turn off the person-centred yaw so that the base's travel (`travel`: its angle
 // off the nose at that yaw) is seen: within travel_view of the nose if the slack allows,
@@ -44,32 +39,7 @@ Vec2 clamp_norm(Vec2 v, double max) {
 }
 }  // namespace
 
-std::string check(const FollowConfig& c) {
-  if (c.crutch_side != CrutchSide::right && c.crutch_side != CrutchSide::left) return bad("crutch_side", static_cast<double>(c.crutch_side), "must be right or left");
-  if (!in(c.ahead_m, -2.0, 3.0)) return bad("ahead", c.ahead_m, "must be in [-2, 3] m");
-  if (!in(c.lateral_m, 0.0, 3.0)) return bad("lateral", c.lateral_m, "must be in [0, 3] m");
-  if (!in(c.proxemic_min_m, 0.1, 3.0)) return bad("proxemic_min", c.proxemic_min_m, "must be in [0.1, 3] m");
-  if (!in(c.band_min_m, c.proxemic_min_m, 5.0)) return bad("band_min", c.band_min_m, "must be in [proxemic_min, 5] m");
-  if (!in(c.band_max_m, c.band_min_m, 10.0) || c.band_max_m <= c.band_min_m) return bad("band_max", c.band_max_m, "must be in (band_min, 10] m");
-  const double place = std::hypot(c.ahead_m, c.lateral_m);
-  if (!(place >= c.band_min_m && place <= c.band_max_m)) return bad("ahead", c.ahead_m, "the place (ahead, lateral) must lie inside the band");
-  if (!(c.lateral_m >= 0.3)) return bad("lateral", c.lateral_m, "must be >= 0.3 m so the place is off the person's path");
-  if (!in(c.min_lateral_m, 0.3, c.lateral_m)) return bad("min_lateral", c.min_lateral_m, "must be in [0.3, lateral] m");
-  if (!in(c.place_clearance_m, 0.0, 2.0)) return bad("place_clearance", c.place_clearance_m, "must be in [0, 2] m");
-  if (!in(c.position_gain, 0.01, 10.0)) return bad("position_gain", c.position_gain, "must be in [0.01, 10] 1/s");
-  if (!in(c.yaw_gain, 0.01, 10.0)) return bad("yaw_gain", c.yaw_gain, "must be in [0.01, 10] 1/s");
-  if (!in(c.person_bearing_rad, 0.0, kPi)) return bad("person_bearing", c.person_bearing_rad, "must be in [0, pi] rad");
-  if (!in(c.person_bearing_slack_rad, 0.0, 0.5 * kPi)) return bad("person_bearing_slack", c.person_bearing_slack_rad, "must be in [0, pi/2] rad");
-  if (!in(c.travel_view_rad, 0.0, kPi)) return bad("travel_view", c.travel_view_rad, "must be in [0, pi] rad");
-  if (!in(c.travel_view_min_speed_mps, 0.0, 1.0)) return bad("travel_view_min_speed", c.travel_view_min_speed_mps, "must be in [0, 1] m/s");
-  if (!in(c.travel_view_full_speed_mps, c.travel_view_min_speed_mps + 0.01, 2.0)) return bad("travel_view_full_speed", c.travel_view_full_speed_mps, "must be in [travel_view_min_speed + 0.01, 2] m/s");
-  if (!in(c.stop_speed_mps, 0.0, 1.0)) return bad("stop_speed", c.stop_speed_mps, "must be in [0, 1] m/s");
-  if (!in(c.walk_speed_mps, c.stop_speed_mps, 2.0)) return bad("walk_speed", c.walk_speed_mps, "must be in [stop_speed, 2] m/s");
-  if (!in(c.max_speed_mps, 0.01, 0.83)) return bad("max_speed", c.max_speed_mps, "must be in [0.01, 0.83] m/s");
-  if (!in(c.max_omega_rps, 0.01, 2.0)) return bad("max_omega", c.max_omega_rps, "must be in [0.01, 2] rad/s");
-  if (!in(c.lost_decel_mps2, 0.01, 3.0)) return bad("lost_decel", c.lost_decel_mps2, "must be in [0.01, 3] m/s^2");
-  return {};
-}
+std::string check(const FollowConfig& c) { return schema::check_fields(c, "follow"); }
 
 const char* to_string(FollowPlace p) noexcept {
   switch (p) {
@@ -127,9 +97,11 @@ Vec2 FollowTarget::choose_place(Vec2 person, double side) noexcept {
   return have_place_ ? held_place_ : person + rotate(Vec2{c.ahead_m, side * c.lateral_m}, heading_);
 }
 
-void FollowTarget::configure(const FollowConfig& config) {
+void FollowTarget::configure(const FollowConfig& config, const MotionLimits& limits) {
   if (const std::string e = check(config); !e.empty()) throw InputError("<config>", "follow", "", e);
+  if (const std::string e = check(limits); !e.empty()) throw InputError("<config>", "limits", "", e);
   config_ = config;
+  limits_ = limits;
   reset(Pose2{});
 }
 
@@ -146,7 +118,7 @@ void FollowTarget::reset(const Pose2& map_T_base) noexcept {
 }
 
 double FollowTarget::yaw_rate_toward(double yaw_error) const noexcept {
-  return std::clamp(config_.yaw_gain * wrap_angle(yaw_error), -config_.max_omega_rps, config_.max_omega_rps);
+  return std::clamp(config_.yaw_gain * wrap_angle(yaw_error), -limits_.max_omega, limits_.max_omega);
 }
 
 Status FollowTarget::compute(double now, const Pose2& map_T_base, const FollowedPerson& target, Twist2& u_h) noexcept {
@@ -182,7 +154,7 @@ double FollowTarget::allowed_toward(double d) const noexcept {
   // further out kept the walks' ends in the band but squeezed the base into passers-by coming
   // the other way: 15 willow contacts in 30 runs.)
   const FollowConfig& c = config_;
-  return c.max_speed_mps * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
+  return limits_.max_speed * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
 }
 
 bool FollowTarget::proxemic_limit(const Pose2& map_T_base, const FollowedPerson& target, Vec2& toward_map, double& allowed) const noexcept {
@@ -241,7 +213,7 @@ Twist2 FollowTarget::follow(const Pose2& map_T_base, const TargetEstimate& perso
     status = Status::waiting_for_person;
     v = in_band ? Vec2{} : (place - r) * c.position_gain;
   }
-  v = clamp_norm(v, c.max_speed_mps);
+  v = clamp_norm(v, limits_.max_speed);
   diag_.pace_mps = norm(v);
   v = keep_off(v, to_person, d);  // proxemics()
   // Keep the person at the side laser's bearing (on the person's side of the robot) and, while

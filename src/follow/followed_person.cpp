@@ -5,17 +5,9 @@
 #include <sstream>
 
 #include "walkmate/core/error.hpp"
+#include "follow/follow_fields.hpp"
 
 namespace walkmate {
-
-namespace {
-std::string bad(const char* key, double value, const char* rule) {
-  std::ostringstream s;
-  s << "follow.target." << key << " = " << value << ": " << rule;
-  return s.str();
-}
-bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
-}  // namespace
 
 const char* to_string(TargetState s) noexcept {
   switch (s) {
@@ -26,17 +18,7 @@ const char* to_string(TargetState s) noexcept {
   return "unknown";
 }
 
-std::string check(const FollowedPersonConfig& c) {
-  if (!in(c.lost_after_s, 0.05, 30.0)) return bad("lost_after", c.lost_after_s, "must be in [0.05, 30] s");
-  if (!in(c.reacquire_radius_m, 0.05, 5.0)) return bad("reacquire_radius", c.reacquire_radius_m, "must be in [0.05, 5] m");
-  if (!in(c.reacquire_growth_mps, 0.0, 5.0)) return bad("reacquire_growth", c.reacquire_growth_mps, "must be in [0, 5] m/s");
-  if (!in(c.reacquire_radius_max_m, c.reacquire_radius_m, 10.0)) return bad("reacquire_radius_max", c.reacquire_radius_max_m, "must be in [reacquire_radius, 10] m");
-  if (!in(c.predict_horizon_s, 0.0, 10.0)) return bad("predict_horizon", c.predict_horizon_s, "must be in [0, 10] s");
-  if (!in(c.reacquire_timeout_s, 0.0, 600.0)) return bad("reacquire_timeout", c.reacquire_timeout_s, "must be in [0, 600] s");
-  if (!in(c.ambiguity_radius_m, 0.0, 5.0)) return bad("ambiguity_radius", c.ambiguity_radius_m, "must be in [0, 5] m");
-  if (!in(c.designate_max_distance_m, 0.1, 20.0)) return bad("designate_max_distance", c.designate_max_distance_m, "must be in [0.1, 20] m");
-  return {};
-}
+std::string check(const FollowedPersonConfig& c) { return schema::check_fields(c, "follow.target"); }
 
 void FollowedPerson::configure(const FollowedPersonConfig& config) {
   if (const std::string e = check(config); !e.empty()) throw InputError("<config>", "follow.target", "", e);

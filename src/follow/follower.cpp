@@ -5,56 +5,19 @@
 #include <sstream>
 
 #include "walkmate/core/error.hpp"
+#include "follow/follow_fields.hpp"
 
 namespace walkmate {
 
-std::string check(const FollowerConfig& c) {
-  if (std::string e = check(c.detector); !e.empty()) return e;
-  if (std::string e = check(c.tracker); !e.empty()) return e;
-  if (std::string e = check(c.target); !e.empty()) return e;
-  if (std::string e = check(c.follow); !e.empty()) return e;
-  const auto bad = [](const char* key, double v, const char* rule) {
-    std::ostringstream s;
-    s << "follow." << key << " = " << v << ": " << rule;
-    return s.str();
-  };
-  if (!(std::isfinite(c.laser_timeout_s) && c.laser_timeout_s > 0.0 && c.laser_timeout_s <= 5.0)) {
-    return bad("laser_timeout", c.laser_timeout_s, "must be in (0, 5] s");
-  }
-  if (!(std::isfinite(c.person_timeout_s) && c.person_timeout_s > 0.0 && c.person_timeout_s <= 5.0)) {
-    return bad("person_timeout", c.person_timeout_s, "must be in (0, 5] s");
-  }
-  if (!(std::isfinite(c.map_gap_m) && c.map_gap_m >= 0.0 && c.map_gap_m <= 1.0)) {
-    return bad("map_gap", c.map_gap_m, "must be in [0, 1] m");
-  }
-  if (!(std::isfinite(c.passer_by_radius_m) && c.passer_by_radius_m >= 0.0 && c.passer_by_radius_m <= 1.0)) {
-    return bad("passer_by_radius", c.passer_by_radius_m, "must be in [0, 1] m");
-  }
-  if (!(std::isfinite(c.passer_by_coast_s) && c.passer_by_coast_s >= 0.0 && c.passer_by_coast_s <= 5.0)) {
-    return bad("passer_by_coast", c.passer_by_coast_s, "must be in [0, 5] s");
-  }
-  if (!(std::isfinite(c.compliance_midpoint_m) && c.compliance_midpoint_m > 0.0 && c.compliance_midpoint_m <= 3.0)) {
-    return bad("compliance_midpoint", c.compliance_midpoint_m, "must be in (0, 3] m");
-  }
-  if (!(std::isfinite(c.approach_time_s) && c.approach_time_s >= 0.0 && c.approach_time_s <= 5.0)) {
-    return bad("approach_time", c.approach_time_s, "must be in [0, 5] s");
-  }
-  if (!(std::isfinite(c.stop_leave_angle_rad) && c.stop_leave_angle_rad >= 0.0 && c.stop_leave_angle_rad <= 1.5)) {
-    return bad("stop_leave_angle", c.stop_leave_angle_rad, "must be in [0, 1.5] rad");
-  }
-  if (!(std::isfinite(c.look_behind_turn_rad) && c.look_behind_turn_rad >= 0.0 && c.look_behind_turn_rad <= kPi)) {
-    return bad("look_behind_turn", c.look_behind_turn_rad, "must be in [0, pi] rad");
-  }
-  return {};
-}
+std::string check(const FollowerConfig& c) { return schema::check_fields(c, "follow"); }
 
-void Follower::configure(const SensorLayout& layout, const FollowerConfig& config) {
+void Follower::configure(const SensorLayout& layout, const FollowerConfig& config, const MotionLimits& limits) {
   configured_ = false;
   if (const std::string e = check(config); !e.empty()) throw InputError("<config>", "follow", "", e);
   detector_.configure(layout, config.detector);
   tracker_.configure(config.tracker);
   target_.configure(config.target);
-  law_.configure(config.follow);
+  law_.configure(config.follow, limits);
   config_ = config;
   laser_count_ = static_cast<int>(layout.lasers.size());
   used_stamp_.fill(-1e300);
@@ -182,7 +145,7 @@ Status Follower::step(double now, const Pose2& map_T_base, const SensorFrame& se
       const FollowConfig& f = config_.follow;
       const double side = f.crutch_side == CrutchSide::right ? -1.0 : 1.0;
       const double err = wrap_angle(behind_of_.yaw + side * config_.look_behind_turn_rad - map_T_base.yaw);
-      u_h = Twist2{0.0, 0.0, std::clamp(f.yaw_gain * err, -f.max_omega_rps, f.max_omega_rps)};
+      u_h = Twist2{0.0, 0.0, std::clamp(f.yaw_gain * err, -law_.limits().max_omega, law_.limits().max_omega)};
       return Status::searching_person;
     }
     // Found (or designated meanwhile): they face the way the robot faced when asked.

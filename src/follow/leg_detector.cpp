@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "walkmate/core/error.hpp"
+#include "follow/follow_fields.hpp"
 
 namespace walkmate {
 
@@ -20,12 +21,6 @@ const char* to_string(CandidateKind k) noexcept {
 }
 
 namespace {
-std::string bad(const char* key, double value, const char* rule) {
-  std::ostringstream s;
-  s << "follow.detector." << key << " = " << value << ": " << rule;
-  return s.str();
-}
-bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 constexpr float kNoReturn = std::numeric_limits<float>::infinity();
 // The mean of the visible half of a circle's outline lies pi/4 of its radius in front of the
@@ -33,20 +28,7 @@ constexpr float kNoReturn = std::numeric_limits<float>::infinity();
 constexpr double kVisibleArcDepth = kPi / 4.0;
 }  // namespace
 
-std::string check(const LegDetectorConfig& c) {
-  if (!in(c.jump_distance_m, 0.02, 1.0)) return bad("jump_distance", c.jump_distance_m, "must be in [0.02, 1] m");
-  if (!in(c.leg_width_min_m, 0.0, 0.5)) return bad("leg_width_min", c.leg_width_min_m, "must be in [0, 0.5] m");
-  if (!in(c.leg_width_max_m, c.leg_width_min_m, 0.5)) return bad("leg_width_max", c.leg_width_max_m, "must be in [leg_width_min, 0.5] m");
-  if (!in(c.body_width_min_m, c.leg_width_min_m, 1.0)) return bad("body_width_min", c.body_width_min_m, "must be in [leg_width_min, 1] m");
-  if (!in(c.body_width_max_m, c.body_width_min_m, 1.5)) return bad("body_width_max", c.body_width_max_m, "must be in [body_width_min, 1.5] m");
-  if (!in(c.pair_distance_max_m, 0.0, 1.0)) return bad("pair_distance_max", c.pair_distance_max_m, "must be in [0, 1] m");
-  if (!in(c.background_margin_m, 0.0, 2.0)) return bad("background_margin", c.background_margin_m, "must be in [0, 2] m");
-  if (!in(c.min_range_m, 0.0, 5.0)) return bad("min_range", c.min_range_m, "must be in [0, 5] m");
-  if (!in(c.max_range_m, c.min_range_m, 50.0) || c.max_range_m <= c.min_range_m) return bad("max_range", c.max_range_m, "must be in (min_range, 50] m");
-  if (!in(c.hint_radius_m, 0.0, 2.0)) return bad("hint_radius", c.hint_radius_m, "must be in [0, 2] m");
-  if (c.max_segment_points < 1 || c.max_segment_points > kMaxDetectorBeams) return bad("max_segment_points", c.max_segment_points, "must be in [1, 1440]");
-  return {};
-}
+std::string check(const LegDetectorConfig& c) { return schema::check_fields(c, "follow.detector"); }
 
 void LegDetector::configure(const SensorLayout& layout, const LegDetectorConfig& config) {
   configured_ = false;

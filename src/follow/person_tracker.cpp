@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "walkmate/core/error.hpp"
+#include "follow/follow_fields.hpp"
 
 namespace walkmate {
 
@@ -19,35 +20,12 @@ using Mat2 = Eigen::Matrix2d;
 Eigen::Map<Mat4> cov(PersonTrack& t) { return Eigen::Map<Mat4>(t.covariance.data()); }
 Eigen::Map<const Mat4> cov(const PersonTrack& t) { return Eigen::Map<const Mat4>(t.covariance.data()); }
 
-std::string bad(const char* key, double value, const char* rule) {
-  std::ostringstream s;
-  s << "follow.tracker." << key << " = " << value << ": " << rule;
-  return s.str();
-}
-bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 // Cost of a pair outside the gate: never chosen over any gated pair, and recognisable after.
 constexpr double kForbidden = 1e9;
 }  // namespace
 
-std::string check(const PersonTrackerConfig& c) {
-  if (!in(c.accel_std_mps2, 0.01, 20.0)) return bad("accel_std", c.accel_std_mps2, "must be in [0.01, 20] m/s^2");
-  if (!in(c.steady_accel_std_mps2, 0.01, 20.0)) return bad("steady_accel_std", c.steady_accel_std_mps2, "must be in [0.01, 20] m/s^2");
-  if (!in(c.leg_pair_std_m, 0.005, 2.0)) return bad("leg_pair_std", c.leg_pair_std_m, "must be in [0.005, 2] m");
-  if (!in(c.single_leg_std_m, 0.005, 2.0)) return bad("single_leg_std", c.single_leg_std_m, "must be in [0.005, 2] m");
-  if (!in(c.blob_std_m, 0.005, 2.0)) return bad("blob_std", c.blob_std_m, "must be in [0.005, 2] m");
-  if (!in(c.external_std_m, 0.005, 2.0)) return bad("external_std", c.external_std_m, "must be in [0.005, 2] m");
-  if (!in(c.initial_speed_std_mps, 0.01, 10.0)) return bad("initial_speed_std", c.initial_speed_std_mps, "must be in [0.01, 10] m/s");
-  if (!in(c.gate_chi2, 0.1, 100.0)) return bad("gate_chi2", c.gate_chi2, "must be in [0.1, 100]");
-  if (!in(c.gate_max_distance_m, 0.05, 5.0)) return bad("gate_max_distance", c.gate_max_distance_m, "must be in [0.05, 5] m");
-  if (c.confirm_hits < 1 || c.confirm_hits > 100) return bad("confirm_hits", c.confirm_hits, "must be in [1, 100]");
-  if (!in(c.tentative_timeout_s, 0.01, 60.0)) return bad("tentative_timeout", c.tentative_timeout_s, "must be in [0.01, 60] s");
-  if (!in(c.confirmed_timeout_s, 0.01, 60.0)) return bad("confirmed_timeout", c.confirmed_timeout_s, "must be in [0.01, 60] s");
-  if (!in(c.tentative_cost_penalty, 0.0, 100.0)) return bad("tentative_cost_penalty", c.tentative_cost_penalty, "must be in [0, 100]");
-  if (!in(c.birth_separation_m, 0.0, 5.0)) return bad("birth_separation", c.birth_separation_m, "must be in [0, 5] m");
-  if (!in(c.max_speed_mps, 0.1, 20.0)) return bad("max_speed", c.max_speed_mps, "must be in [0.1, 20] m/s");
-  return {};
-}
+std::string check(const PersonTrackerConfig& c) { return schema::check_fields(c, "follow.tracker"); }
 
 double PersonTrack::position_std_m() const noexcept {
   const Eigen::Map<const Mat4> P = cov(*this);

@@ -84,10 +84,10 @@ TEST(ApproachLimit, ItsTimeIsChecked) {
   c.approach_time_s = 0.0;  // off
   EXPECT_EQ(check(c), "");
   c.approach_time_s = -0.5;
-  EXPECT_NE(check(c).find("follow.approach_time = -0.5"), std::string::npos);
+  EXPECT_NE(check(c).find("follow.approach_time_s = -0.5"), std::string::npos);
   c = FollowerConfig{};
   c.stop_leave_angle_rad = -0.1;  // the blend's leave cone inside the stop distance
-  EXPECT_NE(check(c).find("follow.stop_leave_angle = -0.1"), std::string::npos) << check(c);
+  EXPECT_NE(check(c).find("follow.stop_leave_angle_rad = -0.1"), std::string::npos) << check(c);
 }
 
 }  // namespace

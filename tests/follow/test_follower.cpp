@@ -304,7 +304,7 @@ TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {
         const Vec2 u_map = at.rotate_vector(u.linear());
         const Vec2 to_person = target.estimate().position - at.position();
         EXPECT_LE(dot(u_map, normalized(to_person)), 1e-9) << "d " << d << " a " << a << " h " << h;
-        EXPECT_LE(u.speed(), law.config().max_speed_mps + 1e-12);
+        EXPECT_LE(u.speed(), law.limits().max_speed + 1e-12);
         ++checked;
       }
     }
@@ -336,12 +336,12 @@ TEST(FollowTarget, TheProxemicLimitIsTheRuleAsAHalfPlane) {
     EXPECT_NEAR(toward.y, 1.0, 1e-9);
     const double d = law.footprint_distance(robot, z.position);
     const double f = (d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m);
-    EXPECT_NEAR(allowed, c.max_speed_mps * std::clamp(f, 0.0, 1.0), 1e-6);
+    EXPECT_NEAR(allowed, law.limits().max_speed * std::clamp(f, 0.0, 1.0), 1e-6);
     if (d <= c.proxemic_min_m) {
       EXPECT_EQ(allowed, 0.0);
       ++inside;
     } else if (d >= c.band_min_m) {
-      EXPECT_NEAR(allowed, c.max_speed_mps, 1e-6);
+      EXPECT_NEAR(allowed, law.limits().max_speed, 1e-6);
       ++beyond;
     } else {
       ++ramp;

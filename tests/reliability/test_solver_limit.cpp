@@ -18,7 +18,6 @@ std::unique_ptr<Controller> slsqp_one_evaluation(const bench::ControllerSetup& s
   c.mode = ControlMode::assisted;
   c.planner.limits.max_speed = s.scenario.limits.max_speed;
   c.planner.limits.max_accel = s.scenario.limits.max_accel;
-  c.intent.limits = c.planner.limits;
   c.intent.supervision.start_locked = false;
   c.layout = s.layout;
   c.blend.solver = BlendSolver::slsqp;

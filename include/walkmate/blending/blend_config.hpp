@@ -25,9 +25,8 @@ enum class BlendSolver : std::uint8_t {
   slsqp,  ///< NLopt LD_SLSQP with analytic gradients; nlopt_optimize allocates per call
 };
 
-struct BlendConfig {
-  MotionLimits limits{};          ///< speed/acceleration limits (the trial's by default)
-  ComplianceParams compliance{};  ///< R_c(d), the study's eq. 5 with B = 6/m by default
+/// The blend's own settings (the controller's configuration tree holds these).
+struct BlendSettings {
   double smoothing_weight = 0.2;  ///< w_s >= 0: weight of |u - u_prev|^2 (damps jerk)
   double angular_radius_m = 0.25; ///< > 0: omega is weighted as omega * radius (Pepper's
                                   ///< base radius, so a turn costs like the rim's speed)
@@ -37,20 +36,13 @@ struct BlendConfig {
                                   ///< second; the base can follow that only if v / T <= max_accel,
                                   ///< so check() requires T >= max_speed / max_accel (1.17 s for
                                   ///< the trial's limits). Then the braking distance is covered too.
-  double stop_distance_m = 0.10;  ///< d_stop >= 0: no motion toward an obstacle closer than this
   /// Inside d_stop, the command must also point at least this far (rad, in [0, pi/2)) off the
   /// obstacle's tangent, away from it: 0 lets the base slide along it (the pushed mode: the
-  /// person slides along a wall). Follow mode uses 30 deg: a tangent is only tangent to the
-  /// estimate, and Pepper's shell is not round, so sliding past a passer-by it was pressed
-  /// against closed the true gap to contact (zara crowd contacts).
+  /// person slides along a wall). The shared controller's follow mode uses its own value
+  /// (FollowerConfig::stop_leave_angle_rad): a tangent is only tangent to the estimate, and
+  /// Pepper's shell is not round.
   double stop_leave_angle_rad = 0.0;
   AccelMode accel_mode = AccelMode::norm;
-  bool allow_backward = true;     ///< false: no motion toward the person (finding 2): vx >= 0,
-                                  ///< or vx <= 0 when `reversed`
-  bool reversed = false;          ///< the person pushes the front shoulders: the base drives
-                                  ///< reversed (finding 3), so "backward" is base +x
-  bool allow_lateral = true;      ///< false: |vy| <= lateral_correction_mps (east/west mapped to
-                                  ///< turning, finding 1)
   /// With allow_lateral false, the robot may still slide sideways this much on its own (m/s,
   /// >= 0, default 0: none) to keep clear of a wall it passes; the person's sideways push never
   /// translates the base (the intent maps it to turning). Without it a wall whose nearest point
@@ -60,6 +52,21 @@ struct BlendConfig {
   int max_evaluations = 60;       ///< SLSQP hard budget (objective evaluations), >= 1
   double max_time_s = 0.002;      ///< SLSQP hard wall-clock budget (s), > 0
   double tolerance = 1e-9;        ///< feasibility tolerance (m/s) of the final check, > 0
+};
+
+/// The blend's whole configuration: its settings plus the quantities it shares with the rest of
+/// the controller (limits, compliance, stop distance, the patient's options), which the shared
+/// controller fills from the one place each is set.
+struct BlendConfig : BlendSettings {
+  MotionLimits limits{};          ///< speed/acceleration limits (the trial's by default)
+  ComplianceParams compliance{};  ///< R_c(d), the study's eq. 5 with B = 6/m by default
+  double stop_distance_m = 0.10;  ///< d_stop >= 0: no motion toward an obstacle closer than this
+  bool allow_backward = true;     ///< false: no motion toward the person (finding 2): vx >= 0,
+                                  ///< or vx <= 0 when `reversed`
+  bool reversed = false;          ///< the person pushes the front shoulders: the base drives
+                                  ///< reversed (finding 3), so "backward" is base +x
+  bool allow_lateral = true;      ///< false: |vy| <= lateral_correction_mps (east/west mapped to
+                                  ///< turning, finding 1)
 };
 
 /// Empty when valid; else "blend.<key> = value: rule" (limits.* and compliance.* as theirs).

@@ -18,60 +18,19 @@
 // therapist has unlocked motion, and nothing blocks the way (the blend's constraints);
 // non_assisted = the push, limited to the motion limits, nothing else; follow = the follow
 // target through the same blend. configure() may allocate and throws InputError; step() is
-// noexcept, allocation-free and never waits for the planner thread.
+// noexcept, allocation-free and never waits for the planner thread. The configuration is one tree
+// (controller_config.hpp), read from one file by load_controller_config().
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "walkmate/blending/blend_config.hpp"
-#include "walkmate/clearance/footprint.hpp"
-#include "walkmate/clearance/local_clearance_map.hpp"
 #include "walkmate/control/controller.hpp"
-#include "walkmate/control/planner_config.hpp"
-#include "walkmate/core/sensor_layout.hpp"
-#include "walkmate/follow/follower.hpp"
-#include "walkmate/intent/intent_config.hpp"
+#include "walkmate/controller/controller_config.hpp"
 #include "walkmate/intent/intent_estimator.hpp"
-#include "walkmate/intent/patient_profile.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
 #include "walkmate/planning/corridor.hpp"
-#include "walkmate/planning/planning_config.hpp"
-#include "walkmate/safety/safety_config.hpp"
 
 namespace walkmate {
-
-enum class ControlMode { assisted, non_assisted, follow };
-const char* to_string(ControlMode m) noexcept;
-
-/// The blend's defaults in the shared controller: lateral_correction_mps = 0.05 m/s.
-BlendConfig shared_blend_defaults();
-
-struct SharedControllerConfig {
-  ControlMode mode = ControlMode::assisted;
-  PlannerConfig planner;                 ///< compliance law, limits, control loop
-  intent::IntentConfig intent;
-  intent::PatientProfile patient;        ///< backward off and rotation by default
-  SensorLayout layout = pepper_sensor_layout();
-  FootprintConfig footprint;             ///< Pepper's shell
-  LocalClearanceConfig clearance;        ///< the live window around the base
-  /// Limits, compliance, stop distance, backward, reversed and lateral are taken from planner
-  /// and patient. With east/west mapped to turning the robot may still slide 5 cm/s on its own
-  /// to keep clear of a wall it passes (the person's sideways push never translates it).
-  BlendConfig blend = shared_blend_defaults();
-  SafetyConfig safety;
-  bool use_planner = true;               ///< false: the corridor suggests "stand still"
-  /// Simulation only: plan on the step's thread every inline_planning_period_s of step time
-  /// instead of on the worker thread, so that a simulated run (faster than real time) is
-  /// deterministic and sees the planner at a fixed rate. The planning time is left out of
-  /// StepOutput::step_duration_s. Never on the robot: there the step must not block.
-  bool inline_planning = false;
-  double inline_planning_period_s = 0.2;
-  PlanningConfig planning;
-  FollowerConfig follower;
-};
-
-/// Empty when valid; else the first part's message.
-std::string check(const SharedControllerConfig& c);
 
 /// Why the last cycle's command is what it is, beyond StepOutput (for session summaries).
 struct StepDetails {
@@ -105,6 +64,8 @@ class SharedController final : public Controller {
   int designate_nearest_person_behind(const Pose2& map_T_base, double now) noexcept;
 
   const SharedControllerConfig& config() const noexcept;
+  /// What the parts were configured with (part_configs() of config()).
+  const PartConfigs& parts() const noexcept;
   /// The estimator (calibration, personal state) of the assisted modes.
   intent::IntentEstimator& intent() noexcept;
   /// The newest corridor the step used (empty when none).

@@ -24,6 +24,7 @@
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/clearance/footprint.hpp"
 #include "walkmate/core/geometry.hpp"
+#include "walkmate/core/limits.hpp"
 #include "walkmate/core/status.hpp"
 #include "walkmate/follow/followed_person.hpp"
 
@@ -90,9 +91,6 @@ struct FollowConfig {
   /// and the robot, holding still inside the band, let them walk up to it.
   double stop_speed_mps = 0.08;
   double walk_speed_mps = 0.15;
-  /// Command limits (the blender applies the final ones; these keep u_h plausible).
-  double max_speed_mps = 0.35;
-  double max_omega_rps = 1.0;
   /// Losing the person: decelerate at this rate to a stop (m/s^2), then turn to face the last
   /// seen position.
   double lost_decel_mps2 = 0.3;
@@ -124,8 +122,11 @@ struct FollowDiagnostics {
 
 class FollowTarget {
  public:
-  void configure(const FollowConfig& config);
+  /// limits: the command limits u_h keeps to (the blender applies the final ones; these keep
+  /// u_h plausible): the controller's motion limits.
+  void configure(const FollowConfig& config, const MotionLimits& limits = MotionLimits{});
   const FollowConfig& config() const noexcept { return config_; }
+  const MotionLimits& limits() const noexcept { return limits_; }
   /// The base's footprint (distances to the person are measured from it; default Pepper's
   /// shell) and the prior map's distance field the places are checked in (none: every place is
   /// usable). Setup side; compute() only reads them.
@@ -176,6 +177,7 @@ class FollowTarget {
   bool place_usable(Vec2 person, Vec2 place) const noexcept;
 
   FollowConfig config_;
+  MotionLimits limits_;
   Footprint footprint_;
   std::shared_ptr<const DistanceField> prior_;
   Vec2 held_place_;

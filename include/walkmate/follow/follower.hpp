@@ -67,7 +67,8 @@ std::string check(const FollowerConfig& c);
 
 class Follower {
  public:
-  void configure(const SensorLayout& layout, const FollowerConfig& config);
+  /// limits: the controller's motion limits, which the follow law's command keeps to.
+  void configure(const SensorLayout& layout, const FollowerConfig& config, const MotionLimits& limits = MotionLimits{});
   /// The footprint the person's distance is measured from, and the prior map the follow law
   /// checks its places in (see FollowTarget::set_geometry). The prior map also screens the leg
   /// candidates: a leg-shaped cluster on a mapped wall (a door frame, a table leg drawn in the

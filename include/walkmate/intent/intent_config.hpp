@@ -81,9 +81,8 @@ struct ThermalWatchConfig {
   double recover_hysteresis = 3.0; ///< K below the warning before "recovered"
 };
 
-struct IntentConfig {
-  MotionLimits limits;
-  double sample_period = 0.02;     ///< s: the rate the filters are designed for (ALMotion 50 Hz)
+/// The estimator's own settings (the controller's configuration tree holds these).
+struct IntentSettings {
   std::array<JointModel, kJointCount> joints{{
       // N     k_t   F_c   b     k_g   sign
       {108.33, 0.02, 0.30, 0.5, 52.0, -1.0},   // KneePitch
@@ -105,6 +104,13 @@ struct IntentConfig {
   double calibration_max_std = 0.25;     ///< N m: a noisier knee load means someone touched
   double pose_tolerance = 0.02;          ///< rad: a commanded pose further than this from the
                                          ///< calibrated one needs a new calibration
+};
+
+/// The estimator's whole configuration: its settings plus the quantities it shares with the rest
+/// of the controller, which the shared controller fills from the one place each is set.
+struct IntentConfig : IntentSettings {
+  MotionLimits limits;             ///< the controller's motion limits
+  double sample_period = 0.02;     ///< s: the control cycle the filters are designed for (50 Hz)
 };
 
 /// Empty when valid, else "intent.<section>.<key> = <value>: rule".

@@ -18,10 +18,8 @@ namespace walkmate {
 /// heuristic. Hence grid routes first, RRTConnect behind them.
 enum class PlannerKind { rrt_connect, informed_rrt_star };
 
-struct PlanningConfig {
-  /// Footprint of the base in base_footprint coordinates (convex, counter-clockwise). Default:
-  /// the clearance module's Pepper shell (pepper_shell_polygon(), circumscribed 0.257 m).
-  std::vector<Vec2> footprint = pepper_shell_polygon();
+/// The planner's own settings (the controller's configuration tree holds these).
+struct PlanningSettings {
   /// Inside the ambiguous band (field distance between inscribed and circumscribed radius plus
   /// margin) check the footprint with the clearance module's exact FootprintClearance (default);
   /// false uses boundary samples on the field (faster to set up: no second field).
@@ -54,11 +52,6 @@ struct PlanningConfig {
   /// the inscribed disc is clear, with the yaw turned along the route where it fits.
   bool grid_routes = true;
 
-  /// The base's yaw relative to its direction of travel along a path (rad): 0 when the person
-  /// walks behind and pushes the back; pi when they push the front shoulders and the base
-  /// drives reversed (method finding 3). Path poses face travel + this offset; the callers'
-  /// goals (route headings, the push direction) carry it too. Must be 0 or pi.
-  double travel_yaw_offset = 0.0;
 
   /// Intent mode: distance of the look-ahead goal in the direction of the person's push.
   double lookahead_distance = 4.0;
@@ -102,6 +95,20 @@ struct PlanningConfig {
   /// A live change replaces a corridor that is still valid only by a path at least this much
   /// shorter than what is left of it (m): laser hits flicker, the route should not.
   double live_replan_gain = 0.5;
+};
+
+/// The planner's whole configuration: its settings plus the quantities it shares with the rest of
+/// the controller (the footprint, the patient's orientation), which the shared controller fills
+/// from the one place each is set.
+struct PlanningConfig : PlanningSettings {
+  /// Footprint of the base in base_footprint coordinates (convex, counter-clockwise). Default:
+  /// the clearance module's Pepper shell (pepper_shell_polygon(), circumscribed 0.257 m).
+  std::vector<Vec2> footprint = pepper_shell_polygon();
+  /// The base's yaw relative to its direction of travel along a path (rad): 0 when the person
+  /// walks behind and pushes the back; pi when they push the front shoulders and the base
+  /// drives reversed (method finding 3). Path poses face travel + this offset; the callers'
+  /// goals (route headings, the push direction) carry it too. Must be 0 or pi.
+  double travel_yaw_offset = 0.0;
 };
 
 /// Empty when valid; else "planning.<key> = <value>: <rule>".

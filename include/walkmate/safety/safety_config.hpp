@@ -41,12 +41,9 @@ struct ThermalConfig {
   std::array<double, 4> status_factor{1.0, 0.6, 0.0, 0.0};
 };
 
-struct SafetyConfig {
-  MotionLimits limits{};          ///< the stop command decelerates within these
+/// The safety layer's own settings (the controller's configuration tree holds these).
+struct SafetySettings {
   SourceTimeouts timeouts{};
-  /// Beams per laser in use (0: no laser in that slot). Pepper: three lasers of 15 segments.
-  std::array<int, kMaxLasers> laser_beams{15, 15, 15, 0};
-  int sonar_count = 2;            ///< sonars in use (Pepper: front, back)
   bool require_person = false;    ///< follow mode: the external person pose must be fresh
   double max_plausible_speed = 1.5;  ///< |odometry velocity| above this (m/s) is invalid
   double max_plausible_omega = 4.0;  ///< |odometry yaw rate| above this (rad/s) is invalid
@@ -62,9 +59,19 @@ struct SafetyConfig {
   /// legs are held stiff while walking; an unstiffened head may legitimately read 0 A.
   double frozen_after_s = 2.0;
   std::array<bool, kJointCount> frozen_watch{true, true, true, false, false};
-  double stop_distance_m = 0.10;  ///< closer than this, motion toward the obstacle stops
   ThermalConfig thermal{};
   double max_dt_s = 0.1;          ///< the stop decelerates over at most this per step (s)
+};
+
+/// The safety layer's whole configuration: its settings plus the quantities it shares with the
+/// rest of the controller (limits, stop distance, the control cycle, the sensor layout), which
+/// the shared controller fills from the one place each is set.
+struct SafetyConfig : SafetySettings {
+  MotionLimits limits{};          ///< the stop command decelerates within these
+  /// Beams per laser in use (0: no laser in that slot). Pepper: three lasers of 15 segments.
+  std::array<int, kMaxLasers> laser_beams{15, 15, 15, 0};
+  int sonar_count = 2;            ///< sonars in use (Pepper: front, back)
+  double stop_distance_m = 0.10;  ///< closer than this, motion toward the obstacle stops
   double nominal_dt_s = 0.02;     ///< used when the clock cannot be trusted (50 Hz cycle)
 };
 
