@@ -238,6 +238,9 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   } else {
     det.intent = m.intent.update(in.now, in.joints.value, in.sensors.contacts.value);
     const intent::IntentOutput& io = det.intent;
+    // The therapist's reset gesture releases the one bumper latch, the safety layer's (from the
+    // next cycle: this one's verdict is taken).
+    if (io.latch_reset_asked) m.safety.reset_bumper_latch();
     u_h = io.u_h;
     pace = u_h.speed();
     out.push_force_n = io.push_magnitude;
@@ -296,7 +299,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   }
 
   // 5. The command: non-assisted follows the push and nothing else; the other loops blend.
-  const double speed_factor = std::min(verdict.speed_factor, m.config.mode == ControlMode::follow ? 1.0 : det.intent.speed_factor);
+  const double speed_factor = verdict.speed_factor;  // the one thermal guard's (safety)
   det.speed_factor = speed_factor;
   Twist2 proposed;
   Status status = mode_status;
@@ -384,11 +387,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
 
 void SharedController::set_locked(bool locked) noexcept { impl_->intent.set_locked(locked); }
 
-bool SharedController::reset_bumper_latch() noexcept {
-  const bool ok = impl_->safety.reset_bumper_latch();
-  if (ok) impl_->intent.reset_bumper_latch();
-  return ok;
-}
+bool SharedController::reset_bumper_latch() noexcept { return impl_->safety.reset_bumper_latch(); }
 
 bool SharedController::designate_person(int track_id, double now) noexcept {
   return impl_->follower.designate(track_id, now);

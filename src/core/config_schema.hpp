@@ -226,6 +226,7 @@ class Writer {
   template <class F>
   void section(const char* key, const char* doc, F&& visit_fields) {
     if (depth_ == 0) out_ << "\n";
+    after_section_ = false;
     comment(doc);
     out_ << indent() << key << ":\n";
     ++depth_;

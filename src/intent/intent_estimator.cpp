@@ -183,11 +183,6 @@ void IntentEstimator::set_locked(bool locked) noexcept {
   impl_->touch.set_locked(std::isfinite(impl_->last_now) ? impl_->last_now : 0.0, locked, *impl_);
 }
 
-void IntentEstimator::reset_bumper_latch() noexcept {
-  if (!impl_) return;
-  impl_->touch.reset_latch(std::isfinite(impl_->last_now) ? impl_->last_now : 0.0, *impl_);
-}
-
 bool IntentEstimator::pop_event(IntentEvent& out) noexcept { return impl_ && impl_->log.pop(out); }
 std::size_t IntentEstimator::dropped_events() const noexcept { return impl_ ? impl_->log.dropped() : 0; }
 
@@ -260,7 +255,7 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
     input_bad = true;
     out.status = ok_time ? Status::input_invalid_joints : Status::input_invalid_time;
     out.locked = touch.locked();
-    out.bumper_latched = touch.latched();
+    out.bumper_pressed = touch.bumper_pressed();
     current = nullptr;
     return out;
   }
@@ -440,8 +435,7 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   double scale = 1.0;
   if (sp > cfg.limits.max_speed) scale = std::min(scale, cfg.limits.max_speed / sp);
   if (std::fabs(u.omega) > cfg.limits.max_omega) scale = std::min(scale, cfg.limits.max_omega / std::fabs(u.omega));
-  const double factor = thermal.speed_factor();
-  u = Twist2{u.vx * scale * factor, u.vy * scale * factor, u.omega * scale * factor};
+  u = Twist2{u.vx * scale, u.vy * scale, u.omega * scale};
 
   // --- confidence: strength over the threshold and agreement of the forward joints -------------
   double conf = ready ? std::clamp((magnitude - (1.0 - d.hysteresis) * threshold) / std::max(threshold, 1e-6), 0.0, 1.0) : 0.0;
@@ -453,26 +447,22 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   // --- status and output ---------------------------------------------------------------------------
   out.pushing = pushing && ready;
   out.locked = touch.locked();
-  out.bumper_latched = touch.latched();
+  out.bumper_pressed = touch.bumper_pressed();
+  out.latch_reset_asked = touch.latch_reset_asked();
   out.calibrating = calibrating;
-  out.speed_factor = factor;
   out.thermal = thermal.state();
   out.knee_temperature = thermal.temperature();
   out.ask_less_load = thermal.ask_less_load();
   out.confidence = conf;
   out.threshold = threshold;
   bool move = false;
-  if (out.bumper_latched) {
-    out.status = Status::bumper_latched;
-  } else if (out.thermal == ThermalState::critical) {
-    out.status = Status::thermal_stop;
-  } else if (out.locked) {
+  if (out.locked) {
     out.status = Status::locked;
   } else if (!ready || !out.pushing || (u.is_zero())) {
     out.status = Status::idle;
   } else {
     move = true;
-    out.status = factor < 1.0 ? Status::limited : Status::ok;
+    out.status = Status::ok;
   }
   out.u_h = move ? u : Twist2{};
   current = nullptr;

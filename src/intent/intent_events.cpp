@@ -8,8 +8,8 @@ const char* to_string(IntentEventType t) noexcept {
     case IntentEventType::push_ended: return "push_ended";
     case IntentEventType::locked: return "locked";
     case IntentEventType::unlocked: return "unlocked";
-    case IntentEventType::bumper_latched: return "bumper_latched";
-    case IntentEventType::bumper_reset: return "bumper_reset";
+    case IntentEventType::bumper_pressed: return "bumper_pressed";
+    case IntentEventType::latch_reset_asked: return "latch_reset_asked";
     case IntentEventType::thermal_warning: return "thermal_warning";
     case IntentEventType::thermal_critical: return "thermal_critical";
     case IntentEventType::thermal_recovered: return "thermal_recovered";

@@ -86,12 +86,13 @@ template <class V>
 void fields(V& v, ThermalWatchConfig& c) {
   using schema::above;
   using schema::in;
-  v.number("warn_temperature", c.warn_temperature, in(30.0, 120.0), "deg C", "Warn and start lowering the speed factor.");
-  v.number("limit_temperature", c.limit_temperature, in(30.0, 130.0), "deg C", "The speed factor is at its minimum.");
+  v.number("warn_temperature", c.warn_temperature, in(30.0, 120.0), "deg C",
+           "Report \"warm\" and ask for less load (a report: the guard that slows and stops is safety.thermal).");
+  v.number("limit_temperature", c.limit_temperature, in(30.0, 130.0), "deg C",
+           "The temperature trend is predicted against this (below Pepper's status 2).");
   v.rule(c.limit_temperature > c.warn_temperature, "limit_temperature", c.limit_temperature, "must be > warn_temperature");
-  v.number("min_speed_factor", c.min_speed_factor, in(0.0, 1.0), "", "The speed factor at limit_temperature.");
   v.number("prediction_horizon", c.prediction_horizon, in(0.0, 3600.0), "s",
-           "Warn early when the trend reaches the limit this soon.");
+           "Report early when the trend reaches limit_temperature this soon.");
   v.number("trend_time_constant", c.trend_time_constant, in(0.1, 600.0), "s", "Smoothing of the temperature trend.");
   v.number("load_warn_current", c.load_warn_current, above(0.0, 50.0), "A",
            "RMS knee current above which the person is asked to lean less.");
@@ -132,7 +133,7 @@ void fields(V& v, IntentSettings& c) {
   v.section("adaptation", "Online personalisation of threshold, noise floor and gain (finding 7).",
             [&](auto& s) { fields(s, c.adaptation); });
   v.section("supervision", "The therapist's head-touch gestures.", [&](auto& s) { fields(s, c.supervision); });
-  v.section("thermal", "The knee's heat and load watch.", [&](auto& s) { fields(s, c.thermal); });
+  v.section("thermal", "What the estimator reports of the legs' heat and the knee's load (not a guard).", [&](auto& s) { fields(s, c.thermal); });
   v.number("calibration_duration", c.calibration_duration, in(0.1, 30.0), "s", "No-touch averaging of the holding torque.");
   v.number("calibration_max_std", c.calibration_max_std, above(0.0, 10.0), "N m",
            "A noisier knee load during calibration means someone touched the robot.");

@@ -8,7 +8,6 @@ namespace walkmate::intent::detail {
 void ThermalWatch::configure(const ThermalWatchConfig& c) noexcept {
   c_ = c;
   state_ = ThermalState::normal;
-  factor_ = 1.0;
   temperature_ = previous_ = trend_ = mean_square_ = 0.0;
   started_ = load_high_ = false;
 }
@@ -60,15 +59,6 @@ void ThermalWatch::update(double now, double dt, const JointSignals& j, EventSin
     if (!(next == ThermalState::warning && state_ == ThermalState::critical)) sink.raise(now, e, t);
     state_ = next;
   }
-
-  // Speed factor: 1 below the warning, falling linearly to min_speed_factor at the limit; at
-  // most 0.7 once Pepper itself reports status 1; 0 when its protection is active.
-  const double span = c_.limit_temperature - c_.warn_temperature;
-  double f = 1.0 - (1.0 - c_.min_speed_factor) * std::clamp((t - c_.warn_temperature) / span, 0.0, 1.0);
-  if (heading_over) f = std::min(f, 0.85);
-  if (status >= 1) f = std::min(f, 0.7);
-  if (status >= 2) f = 0.0;
-  factor_ = f;
 
   const double rms = std::sqrt(mean_square_);
   if (!load_high_ && rms > c_.load_warn_current) {

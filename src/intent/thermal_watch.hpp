@@ -1,7 +1,8 @@
 #pragma once
-// Watches the leg joints' temperature and the knee's load (method.md finding 6) so the robot
-// reacts before Pepper's own protection (temperature status 2: body safe resting) cuts in:
-// warn, lower a speed factor, ask for less load. Inputs are only the joint signals.
+// Watches the leg joints' temperature and the knee's load (method.md finding 6) and reports what
+// it sees: warm or heating fast, Pepper's own protection active, and whether to ask the person to
+// lean less. It does not act on motion: the one thermal guard (speed factor, thermal stop) is the
+// safety layer's (SafetyConfig::thermal). Inputs are only the joint signals.
 #include "walkmate/core/sensor_data.hpp"
 #include "walkmate/intent/intent_config.hpp"
 #include "walkmate/intent/intent_estimator.hpp"
@@ -16,7 +17,6 @@ class ThermalWatch {
   void update(double now, double dt, const JointSignals& j, EventSink& sink) noexcept;
 
   ThermalState state() const noexcept { return state_; }
-  double speed_factor() const noexcept { return factor_; }
   bool ask_less_load() const noexcept { return load_high_ || state_ != ThermalState::normal; }
   double temperature() const noexcept { return temperature_; }
   double trend() const noexcept { return trend_; }  ///< K/s
@@ -25,7 +25,6 @@ class ThermalWatch {
  private:
   ThermalWatchConfig c_;
   ThermalState state_ = ThermalState::normal;
-  double factor_ = 1.0;
   double temperature_ = 0.0, previous_ = 0.0, trend_ = 0.0, mean_square_ = 0.0;
   bool started_ = false, load_high_ = false;
 };

@@ -5,7 +5,7 @@ namespace walkmate::intent::detail {
 void TouchSupervisor::configure(const SupervisionConfig& c) noexcept {
   c_ = c;
   locked_ = c.start_locked;
-  latched_ = false;
+  reset_asked_ = false;
   bumper_down_ = false;
   both_since_ = -1.0;
   both_fired_ = false;
@@ -20,14 +20,9 @@ void TouchSupervisor::set_locked(double now, bool locked, EventSink& sink) noexc
   sink.raise(now, locked ? IntentEventType::locked : IntentEventType::unlocked, 0.0);
 }
 
-void TouchSupervisor::reset_latch(double now, EventSink& sink) noexcept {
-  if (!latched_) return;
-  latched_ = false;
-  sink.raise(now, IntentEventType::bumper_reset, 0.0);
-}
-
 void TouchSupervisor::update(double now, const ContactSensors& s, EventSink& sink) noexcept {
-  // Bumper: the press latches; the latch outlives the press.
+  // Bumper: reported on the press; the safety layer latches the stop.
+  reset_asked_ = false;
   bool any = false;
   int which = -1;
   for (int i = 0; i < kMaxBumpers; ++i) {
@@ -36,10 +31,7 @@ void TouchSupervisor::update(double now, const ContactSensors& s, EventSink& sin
       if (which < 0) which = i;
     }
   }
-  if (any && !latched_) {
-    latched_ = true;
-    sink.raise(now, IntentEventType::bumper_latched, which);
-  }
+  if (any && !bumper_down_) sink.raise(now, IntentEventType::bumper_pressed, which);
   bumper_down_ = any;
 
   // Lock toggle: front and rear held together for lock_hold, once per hold.
@@ -75,7 +67,10 @@ void TouchSupervisor::update(double now, const ContactSensors& s, EventSink& sin
       taps_[2] = now;
       if (taps_[2] - taps_[0] <= c_.triple_tap_window) {
         taps_ = {{-1e9, -1e9, -1e9}};
-        if (!bumper_down_) reset_latch(now, sink);
+        if (!bumper_down_) {
+          reset_asked_ = true;
+          sink.raise(now, IntentEventType::latch_reset_asked, 0.0);
+        }
       }
     }
   }

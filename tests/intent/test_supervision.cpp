@@ -64,22 +64,23 @@ TEST(Supervision, HoldTogglesOnceAndBrushOrShortTouchDoesNothing) {
   EXPECT_GT(o.u_h.vx, 0.1);
 }
 
-TEST(Supervision, BumperLatchesUntilTheResetGesture) {
+// The estimator reports the bumper and the reset gesture; the latch itself is the safety
+// layer's (tests/controller/test_one_guard_per_hazard.cpp).
+TEST(Supervision, BumperPressIsReportedAndTheResetGestureAsked) {
   Harness h;
   h.hold({15.0, 0.0}, 1.0);
   h.touch.bumpers[1] = true;  // front-right bumper
   IntentOutput o = h.hold({15.0, 0.0}, 0.1).back();
-  EXPECT_TRUE(o.bumper_latched);
-  EXPECT_EQ(o.status, Status::bumper_latched);
-  EXPECT_TRUE(o.u_h.is_zero());
-  ASSERT_TRUE(h.saw(IntentEventType::bumper_latched));
-  triple_tap(h);  // while still pressed: no reset
-  EXPECT_TRUE(h.last.bumper_latched);
+  EXPECT_TRUE(o.bumper_pressed);
+  ASSERT_TRUE(h.saw(IntentEventType::bumper_pressed));
+  EXPECT_NE(o.status, Status::bumper_latched);  // not the estimator's decision
+  triple_tap(h);  // while still pressed: no reset asked
+  EXPECT_FALSE(h.saw(IntentEventType::latch_reset_asked));
   h.touch.bumpers[1] = false;
   o = h.hold({15.0, 0.0}, 1.0).back();
-  EXPECT_TRUE(o.bumper_latched);  // the latch outlives the press
+  EXPECT_FALSE(o.bumper_pressed);
   touch_for(h, true, false, true, 1.2);  // the lock gesture is not the reset gesture
-  EXPECT_TRUE(h.last.bumper_latched);
+  EXPECT_FALSE(h.saw(IntentEventType::latch_reset_asked));
   EXPECT_TRUE(h.last.locked);
   h.hold({15.0, 0.0}, 0.2);  // release between gestures
   touch_for(h, true, false, true, 1.2);  // (unlock again)
@@ -87,11 +88,11 @@ TEST(Supervision, BumperLatchesUntilTheResetGesture) {
   brush(h);
   brush(h);
   brush(h);
-  EXPECT_TRUE(h.last.bumper_latched);
+  EXPECT_FALSE(h.saw(IntentEventType::latch_reset_asked));
   triple_tap(h);
-  EXPECT_TRUE(h.saw(IntentEventType::bumper_reset));
+  EXPECT_TRUE(h.saw(IntentEventType::latch_reset_asked));
   o = h.hold({15.0, 0.0}, 0.5).back();
-  EXPECT_FALSE(o.bumper_latched);
+  EXPECT_FALSE(o.latch_reset_asked);  // one cycle's report
   EXPECT_FALSE(o.locked);
   EXPECT_GT(o.u_h.vx, 0.1);
 }
@@ -101,11 +102,7 @@ TEST(Supervision, ConsoleCallsMatchTheGestures) {
   h.est.set_locked(true);
   EXPECT_TRUE(h.hold({15.0, 0.0}, 0.1).back().locked);
   h.est.set_locked(false);
-  h.touch.bumpers[2] = true;
-  h.hold({15.0, 0.0}, 0.1);
-  h.touch.bumpers[2] = false;
-  h.est.reset_bumper_latch();
-  EXPECT_FALSE(h.hold({15.0, 0.0}, 0.1).back().bumper_latched);
+  EXPECT_FALSE(h.hold({15.0, 0.0}, 0.1).back().locked);
 }
 
 TEST(Supervision, EventRingKeepsTheNewestWithoutAllocating) {

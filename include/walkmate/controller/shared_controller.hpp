@@ -56,8 +56,8 @@ class SharedController final : public Controller {
 
   // --- the therapist's controls (same effect as the head-touch gestures) ----------------------
   void set_locked(bool locked) noexcept;
-  /// Resets the bumper latch of both the estimator and the safety layer; false while a bumper
-  /// is still pressed.
+  /// Resets the bumper latch (the safety layer's, the only one; the head gesture does the same);
+  /// false while a bumper is still pressed.
   bool reset_bumper_latch() noexcept;
   /// Follow mode: follows this track id / the nearest person behind the robot.
   bool designate_person(int track_id, double now) noexcept;

@@ -69,12 +69,13 @@ struct SupervisionConfig {
   double triple_tap_window = 1.5;  ///< s: three taps within this reset the bumper latch
 };
 
+/// When the estimator reports heat and load (advice to the person and the therapist). It does
+/// not slow or stop the robot: that is the safety layer's thermal guard (SafetyConfig::thermal).
 struct ThermalWatchConfig {
-  double warn_temperature = 58.0;  ///< deg C: warn and start lowering the speed factor
-  double limit_temperature = 66.0; ///< deg C: speed factor at its minimum; must lie below
-                                   ///< Pepper's status 2 (unpublished; 68 in our body model)
-  double min_speed_factor = 0.4;
-  double prediction_horizon = 120.0; ///< s: warn early when the trend reaches the limit this soon
+  double warn_temperature = 58.0;  ///< deg C: report "warm" (and ask for less load)
+  double limit_temperature = 66.0; ///< deg C: the trend is predicted against this; must lie
+                                   ///< below Pepper's status 2 (unpublished; 68 in our body model)
+  double prediction_horizon = 120.0; ///< s: report early when the trend reaches the limit this soon
   double trend_time_constant = 10.0; ///< s: smoothing of the temperature trend
   double load_warn_current = 5.0;  ///< A rms of the knee current: ask for less load above this
   double load_time_constant = 10.0;///< s: rms window of the knee current

@@ -7,9 +7,10 @@
 //   V_m       = (tau_ext, theta_err)           (eq. 3)
 // Knee and hip pitch give forward/backward, hip roll east/west (rotation or lateral), the head
 // joints an alternative input. The estimate is filtered against a 4-6 Hz tremor, detected with
-// a threshold K (hysteresis, debounce, deadband), personalised online, supervised by the
-// therapist's head-touch gestures and the bumper latch, and slowed before the knee overheats.
-// It reads only joint signals and touch/bumper states, never forces.
+// a threshold K (hysteresis, debounce, deadband), personalised online and supervised by the
+// therapist's head-touch gestures (the lock; the reset of the bumper latch). It reads only joint
+// signals and touch/bumper states, never forces. It reports what it sees of the bumpers, the
+// legs' heat and the joints' validity; the safety layer decides (one guard per hazard).
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -25,10 +26,12 @@
 
 namespace walkmate::intent {
 
+/// What the estimator sees of the legs' heat (a report; the safety layer's thermal guard slows
+/// and stops the robot).
 enum class ThermalState : std::uint8_t {
   normal = 0,  ///< below the warning
-  warning,     ///< warm or heating fast: speed factor lowered, less load asked for
-  critical,    ///< Pepper's protection is active (status >= 2): motion forbidden
+  warning,     ///< warm or heating fast: less load asked for
+  critical,    ///< Pepper's protection is active (status >= 2)
 };
 const char* to_string(ThermalState s) noexcept;
 
@@ -44,17 +47,17 @@ inline constexpr std::size_t kEventLogCapacity = 64;
 struct IntentOutput {
   Status status = Status::not_configured;
   Twist2 u_h;                 ///< desired base twist (base frame), within the limits, zero when
-                              ///< not pushing, locked, latched, calibrating or thermally stopped
+                              ///< not pushing, locked or calibrating
   double confidence = 0.0;    ///< 0..1: push strength over the threshold and joint agreement
   Vec2 push_force;            ///< estimated planar force at the contact, base frame (N)
   double push_magnitude = 0.0;///< |push_force| (N)
   double threshold = 0.0;     ///< the current push threshold K (N)
   bool pushing = false;
   bool locked = false;
-  bool bumper_latched = false;
+  bool bumper_pressed = false;        ///< a bumper is pressed now (safety latches the stop)
+  bool latch_reset_asked = false;     ///< the therapist's reset gesture ended in this update
   bool calibrating = false;
   bool ask_less_load = false; ///< the knee load is high: ask the person to lean less
-  double speed_factor = 1.0;  ///< 0..1 applied to u_h (thermal guard)
   ThermalState thermal = ThermalState::normal;
   double knee_temperature = 0.0;  ///< deg C (the hottest leg joint's when warmer)
   std::array<MotionVector, kJointCount> motion{};  ///< V_m per joint
@@ -90,9 +93,8 @@ class IntentEstimator {
   bool calibrated() const noexcept;
 
   // --- supervision ------------------------------------------------------------------------------
-  /// For a therapist's console: the same effect as the head gestures.
+  /// For a therapist's console: the same effect as the lock gesture.
   void set_locked(bool locked) noexcept;
-  void reset_bumper_latch() noexcept;
 
   // --- personalisation ------------------------------------------------------------------------
   PersonalState personal_state() const;

@@ -12,10 +12,10 @@ enum class IntentEventType : std::uint8_t {
   push_ended,          ///< the push fell below the off level
   locked,              ///< the therapist locked motion (head front + rear held)
   unlocked,            ///< the therapist enabled motion
-  bumper_latched,      ///< a bumper was pressed: stopped until reset (value: bumper index)
-  bumper_reset,        ///< the therapist reset the bumper latch (triple tap on the head middle)
-  thermal_warning,     ///< a leg joint is warm: speed factor lowered (value: deg C)
-  thermal_critical,    ///< Pepper's own protection is active (status >= 2): motion forbidden
+  bumper_pressed,      ///< a bumper was pressed (value: bumper index); the safety layer latches
+  latch_reset_asked,   ///< the therapist asked to reset the bumper latch (triple tap on the head middle)
+  thermal_warning,     ///< a leg joint is warm or heating fast (value: deg C)
+  thermal_critical,    ///< Pepper's own protection is active (status >= 2)
   thermal_recovered,   ///< temperatures back below the warning
   reduce_load,         ///< the knee carries too much load: ask the person to lean less (value: A rms)
   load_normal,         ///< the knee load is back to normal
