@@ -69,21 +69,21 @@ struct SupervisionConfig {
   double triple_tap_window = 1.5;  ///< s: three taps within this reset the bumper latch
 };
 
+/// When the estimator reports heat and load (advice to the person and the therapist). It does
+/// not slow or stop the robot: that is the safety layer's thermal guard (SafetyConfig::thermal).
 struct ThermalWatchConfig {
-  double warn_temperature = 58.0;  ///< deg C: warn and start lowering the speed factor
-  double limit_temperature = 66.0; ///< deg C: speed factor at its minimum; must lie below
-                                   ///< Pepper's status 2 (unpublished; 68 in our body model)
-  double min_speed_factor = 0.4;
-  double prediction_horizon = 120.0; ///< s: warn early when the trend reaches the limit this soon
+  double warn_temperature = 58.0;  ///< deg C: report "warm" (and ask for less load)
+  double limit_temperature = 66.0; ///< deg C: the trend is predicted against this; must lie
+                                   ///< below Pepper's status 2 (unpublished; 68 in our body model)
+  double prediction_horizon = 120.0; ///< s: report early when the trend reaches the limit this soon
   double trend_time_constant = 10.0; ///< s: smoothing of the temperature trend
   double load_warn_current = 5.0;  ///< A rms of the knee current: ask for less load above this
   double load_time_constant = 10.0;///< s: rms window of the knee current
   double recover_hysteresis = 3.0; ///< K below the warning before "recovered"
 };
 
-struct IntentConfig {
-  MotionLimits limits;
-  double sample_period = 0.02;     ///< s: the rate the filters are designed for (ALMotion 50 Hz)
+/// The estimator's own settings (the controller's configuration tree holds these).
+struct IntentSettings {
   std::array<JointModel, kJointCount> joints{{
       // N     k_t   F_c   b     k_g   sign
       {108.33, 0.02, 0.30, 0.5, 52.0, -1.0},   // KneePitch
@@ -105,6 +105,13 @@ struct IntentConfig {
   double calibration_max_std = 0.25;     ///< N m: a noisier knee load means someone touched
   double pose_tolerance = 0.02;          ///< rad: a commanded pose further than this from the
                                          ///< calibrated one needs a new calibration
+};
+
+/// The estimator's whole configuration: its settings plus the quantities it shares with the rest
+/// of the controller, which the shared controller fills from the one place each is set.
+struct IntentConfig : IntentSettings {
+  MotionLimits limits;             ///< the controller's motion limits
+  double sample_period = 0.02;     ///< s: the control cycle the filters are designed for (50 Hz)
 };
 
 /// Empty when valid, else "intent.<section>.<key> = <value>: rule".
