@@ -4,7 +4,7 @@
        odom -> base_footprint. See README "Run it on Pepper". -->
   <arg name="config_file" default=""/>      <!-- the planner configuration (config/walkmate.yaml); empty: defaults -->
   <arg name="map_yaml" default=""/>         <!-- a map_server YAML; empty: the /map topic -->
-  <arg name="mode" default="assisted"/>     <!-- assisted, non_assisted or follow -->
+  <arg name="mode" default=""/>     <!-- assisted, non_assisted or follow; empty: the config file's mode -->
   <arg name="driver_ns" default="/naoqi_driver"/>
   <arg name="laser_input" default="merged"/> <!-- merged: naoqi_driver's /laser; per_laser: laser/front, left, right -->
   <arg name="start_locked" default="true"/> <!-- motion locked until the therapist calls ~lock false -->

@@ -78,7 +78,8 @@ class WalkmateNode {
   double step_delay_s_ = 0.0;
   bool require_route_ = false;
 
-  PlannerConfig planner_;
+  SharedControllerConfig file_config_;  // as read from ~config_file
+  std::string mode_param_;              // ~mode; empty: the file's mode
   SharedControllerConfig config_;
   std::unique_ptr<SharedController> controller_;
   std::shared_ptr<const OccupancyGrid> map_;
@@ -106,13 +107,14 @@ class WalkmateNode {
 
 WalkmateNode::WalkmateNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   read_parameters();
-  planner_ = naoqi::load_node_planner_config(config_file_);
-  clock_ = std::make_unique<naoqi::StepClock>(planner_.control.rate_hz);
+  file_config_ = naoqi::load_node_controller_config(config_file_);
+  if (mode_param_.empty()) options_.mode = file_config_.mode;  // the file's mode unless ~mode is given
+  clock_ = std::make_unique<naoqi::StepClock>(file_config_.planner.control.rate_hz);
   locked_ = options_.start_locked;
   if (!map_yaml_.empty()) map_ = std::make_shared<const OccupancyGrid>(load_map_server(map_yaml_));
   // Without a map file the controller is configured when /map arrives (once: its planner's
   // seeded sampler then draws as in a recorded run).
-  config_ = naoqi::controller_config(planner_, options_);
+  config_ = naoqi::controller_config(file_config_, options_);
   if (map_) configure_controller();
   inputs_ = std::make_unique<naoqi::InputAssembler>(config_.layout);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
@@ -128,10 +130,9 @@ void WalkmateNode::read_parameters() {
   pnh_.param<std::string>("map_frame", map_frame_, "map");
   pnh_.param<std::string>("odom_frame", odom_frame_, "odom");
   pnh_.param<std::string>("base_frame", base_frame_, "base_footprint");
-  std::string mode;
-  pnh_.param<std::string>("mode", mode, "assisted");
-  if (!naoqi::parse_mode(mode, options_.mode)) {
-    throw InputError("~mode", "mode", mode, "expected assisted, non_assisted or follow");
+  pnh_.param<std::string>("mode", mode_param_, "");
+  if (!mode_param_.empty() && !naoqi::parse_mode(mode_param_, options_.mode)) {
+    throw InputError("~mode", "mode", mode_param_, "expected assisted, non_assisted or follow");
   }
   pnh_.param("start_locked", options_.start_locked, true);
   pnh_.param("inline_planning", options_.inline_planning, false);
@@ -151,7 +152,7 @@ void WalkmateNode::read_parameters() {
 }
 
 void WalkmateNode::configure_controller() {
-  config_ = naoqi::controller_config(planner_, options_);
+  config_ = naoqi::controller_config(file_config_, options_);
   auto c = std::make_unique<SharedController>();
   c->configure(config_, map_);
   if (have_route_) c->set_route(route_);
@@ -289,7 +290,7 @@ void WalkmateNode::subscribe() {
           // A new mode starts locked: the therapist unlocks it when the person is ready.
           locked_ = true;
           try {
-            config_ = naoqi::controller_config(planner_, options_);
+            config_ = naoqi::controller_config(file_config_, options_);
             if (map_) configure_controller();
           } catch (const std::exception& e) {
             res.success = false;
@@ -353,7 +354,7 @@ bool WalkmateNode::step_cycle(std::int64_t cycle, bool hold_for_unstamped) {
       return true;
     }
     started_ = true;
-    ROS_INFO_STREAM("walkmate: every input heard from; stepping at " << planner_.control.rate_hz << " Hz");
+    ROS_INFO_STREAM("walkmate: every input heard from; stepping at " << file_config_.planner.control.rate_hz << " Hz");
   }
   inputs_->assemble(now, map_T_odom, have_loc, in_);
   controller_->step(in_, out_);

@@ -1,10 +1,11 @@
 #pragma once
-// The node's controller configuration: the planner configuration file, then the node's own
-// choices (mode, the therapist's initial lock, how the planner runs). ROS-free, so that a ROS 2
-// node reads the same file the same way.
+// The node's controller configuration: the controller configuration file (config/walkmate.yaml,
+// read by load_controller_config), then the node's own choices (the mode when given as a
+// parameter, the therapist's initial lock, how the planner runs). ROS-free, so that a ROS 2 node
+// reads the same file the same way.
 #include <string>
 
-#include "walkmate/control/planner_config.hpp"
+#include "walkmate/controller/controller_config.hpp"
 #include "walkmate/controller/shared_controller.hpp"
 
 namespace walkmate::naoqi {
@@ -19,14 +20,14 @@ struct NodeOptions {
   double planning_time_budget_s = 0.0;  ///< 0: the planning configuration's default
 };
 
-/// Reads the configuration file (empty path: the defaults). The one place the node calls the
-/// configuration loader. Throws InputError naming the file, key and value.
-PlannerConfig load_node_planner_config(const std::string& path);
+/// Reads the controller configuration file (empty path: the defaults), with the sensor layout
+/// and patient profile it names. The one place the node calls the configuration loader. Throws
+/// InputError naming the file, line, key, value and rule.
+SharedControllerConfig load_node_controller_config(const std::string& path);
 
-/// The shared controller's configuration from the file's planner configuration and the node's
-/// options: the sensor layout and patient profile it names are loaded, the intent and follow
-/// limits follow the planner's motion limits (as walkmate-bench's blend controller sets them).
-SharedControllerConfig controller_config(const PlannerConfig& planner, const NodeOptions& options);
+/// The file's configuration with the node's options applied (mode, initial lock, planner
+/// thread or inline, planning seed and budget); nothing else of the file changes.
+SharedControllerConfig controller_config(const SharedControllerConfig& file, const NodeOptions& options);
 
 /// "assisted", "non_assisted" or "follow"; false for anything else.
 bool parse_mode(const std::string& text, ControlMode& mode);
