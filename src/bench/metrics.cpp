@@ -16,6 +16,13 @@ double percentile(std::vector<double> values, double p) {
   return values[i] * (1.0 - f) + values[j] * f;
 }
 
+namespace {
+double angle_between_deg(Vec2 a, Vec2 b) {
+  const double c = std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0);
+  return std::acos(c) * 180.0 / kPi;
+}
+}  // namespace
+
 RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim::SimConfig& config) {
   RunMetrics m;
   m.reached_goal = log.reached_goal;
@@ -27,8 +34,8 @@ RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim:
   m.min_clearance_m = sim::World::kMaxQueryDistance;
   std::vector<double> cycle;
   cycle.reserve(log.steps.size());
-  double agree_sum = 0.0, intent_err_sum = 0.0, rc_sum = 0.0;
-  int agree_n = 0, intent_n = 0;
+  double agree_sum = 0.0, intent_err_sum = 0.0, push_err_sum = 0.0, rc_sum = 0.0;
+  int agree_n = 0, intent_n = 0, push_n = 0;
   double follow_sum = 0.0;
   int in_band = 0;
   const bool follow = s.mode == Mode::follow;
@@ -67,10 +74,13 @@ RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim:
       m.min_compliance = std::min(m.min_compliance, r.compliance);
       const Vec2 intent_map = r.pose.rotate_vector(r.intent.linear());
       if (norm(intent_map) > 1e-3) {
-        const double c = std::clamp(dot(intent_map, r.wanted_velocity) / (norm(intent_map) * w), -1.0, 1.0);
-        intent_err_sum += std::acos(c) * 180.0 / kPi;
+        intent_err_sum += angle_between_deg(intent_map, r.wanted_velocity);
         ++intent_n;
       }
+    }
+    if (!r.intent.is_zero() && norm(r.push_force) > 0.0 && norm(r.push_estimate) > 0.0) {
+      push_err_sum += angle_between_deg(r.push_estimate, r.push_force);
+      ++push_n;
     }
     if (follow) {
       fm.min_distance_m = std::min(fm.min_distance_m, r.person_distance);
@@ -82,6 +92,7 @@ RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim:
   m.agreement = agree_n > 0 ? agree_sum / agree_n : 0.0;
   m.mean_compliance = agree_n > 0 ? rc_sum / agree_n : 1.0;
   m.intent_direction_error_deg = intent_n > 0 ? intent_err_sum / intent_n : 0.0;
+  m.push_direction_error_deg = push_n > 0 ? push_err_sum / push_n : 0.0;
   m.cycle_us = {percentile(cycle, 50.0), percentile(cycle, 99.0), cycle.empty() ? 0.0 : *std::max_element(cycle.begin(), cycle.end())};
   if (follow) {
     const double n = static_cast<double>(std::max<std::size_t>(log.steps.size(), 1));

@@ -60,6 +60,7 @@ json row_json(const ScenarioResult& r) {
     j["expect_failures"] = r.expect_failures;
     j["collided_with"] = m.collided_with;
     j["intent_direction_error_deg"] = num(m.intent_direction_error_deg);
+    j["push_direction_error_deg"] = num(m.push_direction_error_deg);
     j["mean_compliance"] = num(m.mean_compliance);
     j["min_compliance"] = num(m.min_compliance);
     j["max_knee_temperature_c"] = num(m.max_knee_temperature_c);

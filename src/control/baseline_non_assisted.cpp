@@ -36,6 +36,7 @@ Status NonAssistedController::drive(const StepInput& in, StepOutput& out, double
     out.intent = io.u_h;
     out.intent_confidence = io.confidence;
     out.push_force_n = io.push_magnitude;
+    out.push_force = io.push_force;
     status = io.status;
     if (is_ok(status)) wanted = {io.u_h.vx * scale, io.u_h.vy * scale, io.u_h.omega * scale};
   }

@@ -244,6 +244,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     u_h = io.u_h;
     pace = u_h.speed();
     out.push_force_n = io.push_magnitude;
+    out.push_force = io.push_force;
     out.intent_confidence = io.confidence;
     if (!is_ok(io.status)) {
       mode_status = io.status;

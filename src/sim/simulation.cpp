@@ -180,6 +180,7 @@ RunLog Simulation::run(Controller& controller) const {
     r.push_force = ps.in_contact ? ps.push.force : Vec2{};
     r.command = out.command;
     r.intent = out.intent;
+    r.push_estimate = out.push_force;
     r.status = out.status;
     r.compliance = out.compliance;
     r.clearance_estimate = out.clearance_m;

@@ -52,7 +52,14 @@ struct RunMetrics {
   std::optional<FollowMetrics> follow;
   // --- extensions ---------------------------------------------------------------------------
   std::vector<std::string> collided_with;      ///< per contact episode: map | box | cylinder | moving | person
-  double intent_direction_error_deg = 0.0;     ///< mean angle between the controller's intent and the person's wish
+  /// Mean angle between the intent's planar velocity (map frame) and where the person wants to
+  /// go. It includes the patient mapping and the steering, not only the estimate: with east/west
+  /// mapped to turning, a sideways push is a turn whose linear part points along the base, so a
+  /// correct estimate shows the heading error until the turn is done.
+  double intent_direction_error_deg = 0.0;
+  /// Mean angle between the estimated push and the true push (both base frame) over the cycles
+  /// where the estimator acted on a push: the estimator's own direction error.
+  double push_direction_error_deg = 0.0;
   double mean_compliance = 1.0;                ///< mean R_c over cycles where the person wants to move
   double min_compliance = 1.0;
   double max_knee_temperature_c = 0.0;

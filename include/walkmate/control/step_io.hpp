@@ -63,6 +63,7 @@ struct StepOutput {
   Twist2 intent;                 ///< the person's intended motion u_h (or the follow target's)
   double intent_confidence = 0.0;
   double push_force_n = 0.0;     ///< estimated push magnitude (N), 0 in follow mode
+  Vec2 push_force;               ///< estimated planar push at the contact (base frame, N)
   Twist2 corridor_suggestion;    ///< u_c, the corridor's suggested motion
   bool corridor_valid = false;
   ActiveConstraint active_constraint = ActiveConstraint::none;

@@ -52,6 +52,7 @@ struct StepRecord {
   Vec2 push_force;              ///< the true push (base frame, N); 0 without contact
   Twist2 command;               ///< the controller's command
   Twist2 intent;                ///< the controller's estimate of the person's intent
+  Vec2 push_estimate;           ///< the controller's estimate of push_force (base frame, N)
   Status status = Status::ok;
   double compliance = 1.0;      ///< R_c the controller used
   double clearance_estimate = 0.0;  ///< the controller's own clearance
