@@ -13,7 +13,8 @@ inputs:                  # joints read, each with a gain in (0, 10]; absent join
   hip_pitch: 1.0         # forward/backward
   hip_roll: 1.0          # east/west
   # head_pitch: 1.0      # neck contact only: forward/backward (e.g. a hemiplegic patient)
-  # head_yaw: 1.0        # neck contact only: east/west
+  # head_yaw: 1.0        # neck contact only: east/west, but an off-centre forward push
+                         # twists it too (neck_hemiplegic.yaml reads hip_roll instead)
 speed_gain: 0.0175       # m/s per N of forward push above the deadband
 turn_gain: 0.06          # rad/s per N of sideways push above the deadband
 push_threshold: 4.0      # N, the initial push threshold K

@@ -26,11 +26,13 @@ intent::PatientProfile profile_for(const Scenario& s) {
       p.reversed = true;  // the person stands in front: the base drives reversed (finding 3)
       break;
     case Contact::neck:
-      // The hemiplegic patient's neck input (finding 4): the head joints carry the push.
+      // The hemiplegic patient's neck input (finding 4): the head pitch carries the forward push,
+      // the hip roll the sideways one. The head yaw is not an input: a forward push a few
+      // centimetres off the head's middle twists it as a sideways push would.
       p.contact = intent::ContactPoint::neck;
       for (std::size_t j = 0; j < p.inputs.size(); ++j) p.inputs[j].enabled = false;
       p.inputs[static_cast<std::size_t>(JointId::head_pitch)].enabled = true;
-      p.inputs[static_cast<std::size_t>(JointId::head_yaw)].enabled = true;
+      p.inputs[static_cast<std::size_t>(JointId::hip_roll)].enabled = true;
       break;
   }
   return p;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "harness.hpp"
+#include "walkmate/intent/patient_profile.hpp"
 
 using namespace walkmate;
 using namespace walkmate::intent;
@@ -119,6 +120,31 @@ TEST(IntentMapping, NeckInputForAHemiplegicPatient) {
   EXPECT_GT(o.u_h.omega, 0.15);
   // The head joints carry the estimate: their motion vectors are non-zero.
   EXPECT_GT(std::fabs(o.motion[static_cast<int>(JointId::head_pitch)].tau_ext), 0.2);
+}
+
+// A hemiplegic patient's hand lands off the head's middle (issue 22, class 7: 60 degrees of
+// direction error on the neck walks). A forward push there twists the head yaw as a sideways
+// push would; the shipped neck profile reads sideways from the hip roll, which it does not twist.
+TEST(IntentMapping, AnOffCentreForwardPushOnTheNeckIsNotReadAsSideways) {
+  const PatientProfile p =
+      load_patient_profile(std::string(WALKMATE_SOURCE_DIR) + "/config/patients/neck_hemiplegic.yaml");
+  ASSERT_EQ(p.contact, ContactPoint::neck);
+  Harness h(p);
+  const auto off_centre = [&](Vec2 f, double seconds) {
+    IntentOutput o;
+    for (double s = 0.0; s < seconds - 1e-9; s += h.dt) o = h.step(body::Push{body::Contact::neck, f, 0.0, 0.12});
+    return o;
+  };
+  IntentOutput o = off_centre({9.0, 0.0}, 2.0);
+  EXPECT_TRUE(o.pushing);
+  EXPECT_NEAR(o.push_force.x, 9.0, 1.5);
+  EXPECT_LT(std::fabs(o.push_force.y), 1.5) << "an off-centre forward push read as sideways";
+  EXPECT_LT(std::fabs(o.u_h.omega), 0.1);
+  // A real sideways push, off centre too, still turns the robot.
+  h.idle(1.0);
+  o = off_centre({8.0, 6.0}, 2.0);
+  EXPECT_NEAR(o.push_force.y, 6.0, 1.5);
+  EXPECT_GT(o.u_h.omega, 0.15);
 }
 
 TEST(IntentMapping, JointGainsScaleTheirContribution) {
