@@ -37,9 +37,11 @@ run_asan() {
   cmake -S "$root" -B "$root/build-asan" "${common[@]}" -DWALKMATE_SANITIZE=address,undefined
   cmake --build "$root/build-asan" -j "$jobs"
   # The 6 x 30-minute sessions and the planning benchmark are left to the Release run (they
-  # take minutes there and 5-10x that under ASan); everything else runs.
+  # take minutes there and 5-10x that under ASan), and so is the test that two runs of a walk are
+  # equal: they are only while each planner call ends within its wall-clock budget, which ASan's
+  # slowdown breaks (the shortening stops earlier). Everything else runs.
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" --timeout 900 -LE '^packaging$' \
-    -E 'LongSessions|bench_planning_maps'
+    -E 'LongSessions|bench_planning_maps|BenchSimSpeed.RunsOnOneMapAreTheSame'
   echo "sanitizers: asan+ubsan stage took $(( $(date +%s) - t0 )) s"
 }
 
