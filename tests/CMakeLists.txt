@@ -32,7 +32,7 @@ walkmate_add_module_tests(session MODULES bench)
 # Reliability (issue 10): fault scenarios, stop behaviour, 30-minute sessions, atomic state files.
 walkmate_add_test(test_reliability MODULES bench controller
   SOURCES reliability/probe_controller.cpp reliability/run_helpers.cpp reliability/test_faults.cpp
-    reliability/test_solver_limit.cpp reliability/test_stop_behaviour.cpp
+    reliability/test_solver_limit.cpp reliability/test_stop_behaviour.cpp reliability/test_blind_lead.cpp
     reliability/test_atomic_state.cpp reliability/test_long_sessions.cpp
   TIMEOUT 900 LABELS reliability)
 # Reproducers of what the fuzzers (fuzz/) found, replayed through the parsers they broke.

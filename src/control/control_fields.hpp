@@ -15,6 +15,9 @@ void fields(V& v, ControlLoopConfig& c) {
   v.number("stop_zone_time_s", c.stop_zone_time_s, in(0.0, 10.0), "s",
            "Stop zone ahead (after Nav2's collision monitor): unmapped obstacles within stop_distance + v T + "
            "braking stop the base until the lane is clear; 0 = off.");
+  v.number("blind_lead_reaction_s", c.blind_lead_reaction_s, in(0.0, 10.0), "s",
+           "Driving toward where no laser sees (the back, in reversed driving): the motion that way is held to "
+           "what the sonar facing there can stop for, stop_distance + v T + braking within its echo; 0 = off.");
 }
 
 template <class V>

@@ -15,6 +15,7 @@ const char* to_string(ActiveConstraint c) noexcept {
     case ActiveConstraint::stop_zone: return "stop_zone";
     case ActiveConstraint::proxemics: return "proxemics";
     case ActiveConstraint::approach: return "approach";
+    case ActiveConstraint::blind_lead: return "blind_lead";
   }
   return "?";
 }

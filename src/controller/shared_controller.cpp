@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "controller/approach_limit.hpp"
+#include "controller/blind_lead_limit.hpp"
 #include "walkmate/blending/blender.hpp"
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/core/compliance.hpp"
@@ -348,6 +349,18 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
       proposed.omega = 0.0;
       out.active_constraint = ActiveConstraint::clearance;
     }
+  }
+
+  // Where the base's back leads no laser sees: the motion that way is held to what the back
+  // sonar can stop for (see blind_lead_limit.hpp). The pushed walks only: follow mode turns to
+  // look behind, non-assisted ignores obstacles by definition.
+  if (pose_ok && m.config.mode == ControlMode::assisted && wants_motion && !verdict.stop) {
+    const ControlLoopConfig& loop = m.config.planner.control;
+    const BlindLeadResult blind = blind_lead_limited(proposed, m.config.layout, in.sensors, m.footprint,
+                                                     loop.blind_lead_reaction_s, loop.stop_distance_m,
+                                                     m.config.planner.limits.max_accel);
+    if (blind.limited) out.active_constraint = ActiveConstraint::blind_lead;
+    if (blind.blocked && is_ok(status)) status = Status::blind_way_blocked;
   }
 
   // The stop zone (see stop_zone_holds()).

@@ -33,6 +33,9 @@ constexpr StatusText kTexts[] = {
     {Status::bumper_latched, "bumper_latched", "a bumper was pressed: stopped until the therapist resets"},
     {Status::obstacle_too_close, "obstacle_too_close", "an obstacle is inside the stop distance: stopping"},
     {Status::way_blocked, "way_blocked", "something not in the map stands in the way ahead: stopped until it clears"},
+    {Status::blind_way_blocked, "blind_way_blocked",
+     "the robot's back leads and its back sonar hears something close behind: stopped short of it; turn the robot "
+     "so it can see, or clear the way"},
     {Status::thermal_stop, "thermal_stop", "a leg joint is too hot: motion forbidden until it cools"},
     {Status::collision_predicted, "collision_predicted", "every admissible command leads into contact: stopping"},
     {Status::perception_no_map, "perception_no_map", "no map and no sensor data: stopping"},

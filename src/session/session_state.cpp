@@ -157,7 +157,7 @@ namespace {
 // the robot taking over: only obstacle-driven shaping (or none: the blend's own choice) is.
 bool obstacle_shaped(ActiveConstraint c) noexcept {
   return c == ActiveConstraint::none || c == ActiveConstraint::obstacle_direction || c == ActiveConstraint::clearance ||
-         c == ActiveConstraint::stop || c == ActiveConstraint::approach;
+         c == ActiveConstraint::stop || c == ActiveConstraint::approach || c == ActiveConstraint::blind_lead;
 }
 
 double speed_of(const StepInput& in, Vec2 pose, Vec2 prev_pose, bool have_prev, double dt) noexcept {

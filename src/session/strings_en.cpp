@@ -86,6 +86,7 @@ const Entry kEntries[] = {
     {"reason.-203", "a leg joint reached its temperature limit and had to cool down"},
     {"reason.-204", "it would otherwise have touched something"},
     {"reason.-205", "something that is not on its map stood in its way"},
+    {"reason.-206", "driving with its back first, where it cannot see, its back sensor heard something close behind it"},
     {"reason.-301", "it had neither a map nor sensor readings"},
     {"reason.-302", "it was outside the area its map covers"},
     {"reason.-401", "it found no way to the goal"},

@@ -19,6 +19,11 @@ struct ControlLoopConfig {
   /// stops the base until the lane is clear. 0 switches the zone off. Default 3.5 s: about
   /// 1 m at the trial's walking speed.
   double stop_zone_time_s = 3.5;
+  /// Driving toward a direction no laser sees (the back, reversed driving): the reaction time T
+  /// of the blind-lead limit, whose stopping zone stop_distance + v T + v^2 / (2 max_accel) must
+  /// fit the free range the sonar facing there reports. 0 switches the limit off. Default 0.5 s:
+  /// the sonar's 10 Hz echo, the cycle and the base's response.
+  double blind_lead_reaction_s = 0.5;
 };
 
 struct PlannerConfig {

@@ -32,6 +32,7 @@ enum class ActiveConstraint : std::uint8_t {
   stop_zone,          ///< an unmapped obstacle in the lane ahead: a (decelerating) stop
   proxemics,          ///< follow mode: motion toward the followed person (FollowConfig)
   approach,           ///< follow mode: the lane along the command is shorter than its stopping zone
+  blind_lead,         ///< toward where no laser sees: held to what the sonar there can stop for
 };
 const char* to_string(ActiveConstraint c) noexcept;
 

@@ -38,6 +38,7 @@ enum class Status : std::int16_t {
   thermal_stop = -203,          ///< A leg joint reached its temperature limit: motion forbidden.
   collision_predicted = -204,   ///< Every admissible command leads into contact: stopping.
   way_blocked = -205,           ///< Something the map does not hold stands in the stop zone ahead: stopped until it clears.
+  blind_way_blocked = -206,     ///< Driving where no laser sees (the back leads), the sonar there hears something close: stopped short of it.
 
   // --- perception (-3xx) -----------------------------------------------------------------------
   perception_no_map = -301,     ///< Neither a prior map nor any sensor data is available.
