@@ -47,6 +47,10 @@ control:
   # Stop zone ahead (after Nav2's collision monitor): unmapped obstacles within stop_distance + v T
   # + braking stop the base until the lane is clear; 0 = off. (s, in [0, 10])
   stop_zone_time_s: 3.5
+  # Driving toward where no laser sees (the back, in reversed driving): the motion that way is held
+  # to what the sonar facing there can stop for, stop_distance + v T + braking within its echo; 0 =
+  # off. (s, in [0, 10])
+  blind_lead_reaction_s: 0.5
   # false: no corridor planner (the corridor suggests the push's safe part).
   use_planner: true
   # Simulation only: plan on the step's thread at a fixed rate of step time (deterministic runs).
