@@ -38,6 +38,13 @@ Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) noexcept {
   return a + ab * t;
 }
 
+// Whether a candidate vector may be shorter than `best` (a distance already found): its squared
+// length, with a margin far above rounding, decides without the square root, so only vectors
+// that could win pay for norm() (std::hypot). Skipping the others leaves every result unchanged.
+bool may_beat(Vec2 v, double best) noexcept {
+  return !(squared_norm(v) > best * best * (1.0 + 1e-9));
+}
+
 bool segments_intersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) noexcept {
   const double d1 = cross(q2 - q1, p1 - q1), d2 = cross(q2 - q1, p2 - q1);
   const double d3 = cross(p2 - p1, q1 - p1), d4 = cross(p2 - p1, q2 - p1);
@@ -63,6 +70,7 @@ double point_polygon_distance(const Polygon& poly, Vec2 p, Vec2* closest) noexce
   const std::size_t n = poly.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 c = closest_on_segment(p, poly[i], poly[(i + 1) % n]);
+    if (!may_beat(p - c, best)) continue;
     const double d = norm(p - c);
     if (d < best) {
       best = d;
@@ -91,11 +99,17 @@ double polygon_distance(const Polygon& a, const Polygon& b, Vec2* on_b) noexcept
     if (on_b) *on_b = a[0];
     return 0.0;
   }
+  return disjoint_polygon_distance(a, b, std::numeric_limits<double>::infinity(), on_b);
+}
+
+double disjoint_polygon_distance(const Polygon& a, const Polygon& b, double bound, Vec2* on_b) noexcept {
   // Disjoint convex polygons: the nearest pair involves a vertex of one and an edge of the other.
-  double best = std::numeric_limits<double>::infinity();
+  const std::size_t na = a.size(), nb = b.size();
+  double best = bound;
   for (std::size_t i = 0; i < na; ++i) {
     for (std::size_t j = 0; j < nb; ++j) {
       const Vec2 c = closest_on_segment(a[i], b[j], b[(j + 1) % nb]);
+      if (!may_beat(a[i] - c, best)) continue;
       const double d = norm(a[i] - c);
       if (d < best) {
         best = d;
@@ -105,7 +119,10 @@ double polygon_distance(const Polygon& a, const Polygon& b, Vec2* on_b) noexcept
   }
   for (std::size_t j = 0; j < nb; ++j) {
     for (std::size_t i = 0; i < na; ++i) {
-      const double d = point_segment_distance(b[j], a[i], a[(i + 1) % na]);
+      // point_segment_distance(b[j], a[i], a[i + 1]), the same arithmetic.
+      const Vec2 c = closest_on_segment(b[j], a[i], a[(i + 1) % na]);
+      if (!may_beat(b[j] - c, best)) continue;
+      const double d = norm(b[j] - c);
       if (d < best) {
         best = d;
         if (on_b) *on_b = b[j];

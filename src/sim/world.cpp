@@ -196,7 +196,9 @@ double World::map_distance(const Polygon& shape_map, Vec2 centre, double bound_r
       square[2] = {x0 + res, y0 + res};
       square[3] = {x0, y0 + res};
       Vec2 on_sq;
-      const double d = polygon_distance(shape, square, &on_sq);
+      // A cell that far from the shape cannot touch it (the margin is far above rounding): only
+      // the disjoint case's pairs below the best remain to be measured.
+      const double d = lb2 > 1e-9 ? disjoint_polygon_distance(shape, square, best, &on_sq) : polygon_distance(shape, square, &on_sq);
       if (d < best) {
         best = d;
         best_point_grid = on_sq;

@@ -1,7 +1,10 @@
 // World truth geometry against hand-computed cases, and ray casts on a real map.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "walkmate/map/occupancy_grid.hpp"
 #include "walkmate/sim/polygon.hpp"
@@ -36,6 +39,57 @@ TEST(SimPolygon, PointAndPolygonDistancesByHand) {
   EXPECT_NEAR(ray_polygon({-1.0, 0.5}, {1.0, 0.0}, sq, 5.0), 1.0, 1e-12);
   EXPECT_LT(ray_polygon({-1.0, 2.0}, {1.0, 0.0}, sq, 5.0), 0.0);
   EXPECT_NEAR(ray_circle({0.0, 0.0}, {1.0, 0.0}, {3.0, 0.0}, 0.5, 5.0), 2.5, 1e-12);
+}
+
+// The pair distances skip the square root of pairs that cannot beat the best so far, and
+// World::map_distance() measures cells it knows are apart with the disjoint case alone: both
+// must give bit for bit the distance and nearest point of measuring every pair.
+TEST(SimPolygon, PrunedDistancesEqualEveryPairMeasured) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), yaw(-kPi, kPi);
+  const Polygon shell = pepper_shell_footprint();
+  const Polygon cell = {{0, 0}, {0.05, 0}, {0.05, 0.05}, {0, 0.05}};
+  const auto every_pair = [](const Polygon& a, const Polygon& b, Vec2& on_b) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        const Vec2 p = b[j], q = b[(j + 1) % b.size()];
+        const double l2 = squared_norm(q - p);
+        const Vec2 c = p + (q - p) * (l2 > 0.0 ? std::clamp(dot(a[i] - p, q - p) / l2, 0.0, 1.0) : 0.0);
+        if (norm(a[i] - c) < best) best = norm(a[i] - c), on_b = c;
+      }
+    for (std::size_t j = 0; j < b.size(); ++j)
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const double d = point_segment_distance(b[j], a[i], a[(i + 1) % a.size()]);
+        if (d < best) best = d, on_b = b[j];
+      }
+    return best;
+  };
+  int disjoint = 0;
+  for (int k = 0; k < 5000; ++k) {
+    Polygon a, b;
+    transform_polygon(shell, Pose2{0.0, 0.0, yaw(rng)}, a);
+    transform_polygon(k % 2 == 0 ? cell : shell, Pose2{u(rng), u(rng), yaw(rng)}, b);
+    Vec2 on_full{}, on_pruned{};
+    const double d = polygon_distance(a, b, &on_pruned);
+    if (d == 0.0) continue;
+    ++disjoint;
+    ASSERT_EQ(d, every_pair(a, b, on_full));
+    ASSERT_EQ(on_pruned, on_full);
+    // Below a bound: the same; at or above it: the bound, nearest point untouched.
+    Vec2 on_bound{-7.0, -7.0};
+    ASSERT_EQ(disjoint_polygon_distance(a, b, d * 1.5, &on_bound), d);
+    ASSERT_EQ(on_bound, on_full);
+    on_bound = {-7.0, -7.0};
+    ASSERT_EQ(disjoint_polygon_distance(a, b, d, &on_bound), d);
+    ASSERT_EQ(on_bound, (Vec2{-7.0, -7.0}));
+    // The point distance: the least over the edges, as measured edge by edge.
+    const Vec2 p = b[0];
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < a.size(); ++i) best = std::min(best, point_segment_distance(p, a[i], a[(i + 1) % a.size()]));
+    ASSERT_EQ(point_polygon_distance(a, p), best);
+  }
+  EXPECT_GT(disjoint, 3000);
 }
 
 TEST(SimWorld, FootprintToMapCellByHand) {

@@ -29,6 +29,9 @@ double point_polygon_distance(const Polygon& poly, Vec2 p, Vec2* closest = nullp
 /// Distance between two convex polygons; 0 when they touch or overlap. on_b (optional)
 /// receives a nearest point on b.
 double polygon_distance(const Polygon& a, const Polygon& b, Vec2* on_b = nullptr) noexcept;
+/// polygon_distance() for polygons known to be disjoint (neither touching nor overlapping), below
+/// a bound: the same distance and on_b when it is below `bound`, else `bound` with on_b untouched.
+double disjoint_polygon_distance(const Polygon& a, const Polygon& b, double bound, Vec2* on_b = nullptr) noexcept;
 /// Distance along the ray origin + s * dir (dir unit) to the first hit of the convex polygon,
 /// or a negative value when the ray misses it within max_s. An origin inside hits at 0.
 double ray_polygon(Vec2 origin, Vec2 dir, const Polygon& poly, double max_s) noexcept;
