@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -20,6 +22,25 @@ std::int64_t key_of(std::int64_t gx, std::int64_t gy) noexcept {
   return static_cast<std::int64_t>(static_cast<std::uint64_t>(gx) << 32) ^ (gy & 0xffffffffLL);
 }
 std::int64_t floor_cell(double v) noexcept { return static_cast<std::int64_t>(std::floor(std::clamp(v, -1e12, 1e12))); }
+
+// Calls f(i, slot) for the window cells i of row j (global row gy, columns gx0 + i) whose
+// ring-buffer slot holds that cell, i ascending. The row's slots are two contiguous runs, and
+// most slots hold nothing or a cell that has left: a plain key scan passes over them.
+template <class F>
+void for_each_held_in_row(const std::int64_t* hit_key, int n, std::int64_t gx0, std::int64_t gy, F&& f) {
+  const std::int64_t nn = n;
+  const std::int64_t sx0 = ((gx0 % nn) + nn) % nn, sy = ((gy % nn) + nn) % nn;
+  const std::size_t row = static_cast<std::size_t>(sy * nn);
+  const int split = static_cast<int>(nn - sx0);  // cells [0, split) sit in slots sx0.., the rest in 0..
+  for (int i = 0; i < split; ++i) {
+    const std::size_t s = row + static_cast<std::size_t>(sx0 + i);
+    if (hit_key[s] == key_of(gx0 + i, gy)) f(i, s);
+  }
+  for (int i = split; i < n; ++i) {
+    const std::size_t s = row + static_cast<std::size_t>(i - split);
+    if (hit_key[s] == key_of(gx0 + i, gy)) f(i, s);
+  }
+}
 }  // namespace
 
 std::string check(const LocalClearanceConfig& c) { return schema::check_fields(c, "local_clearance"); }
@@ -132,11 +153,43 @@ bool LocalClearanceMap::prior_obstacle(Vec2 p) const noexcept {
 
 void LocalClearanceMap::roll_prior() noexcept {
   if (prior_window_valid_ && prior_gx0_ == gx0_ && prior_gy0_ == gy0_) return;
+  const std::int64_t dx = gx0_ - prior_gx0_, dy = gy0_ - prior_gy0_;
+  // Both arrays are functions of the global cell alone when the prior shares the window's
+  // lattice (cells are then indexed exactly): a short roll keeps the cells still in the window
+  // and redoes only the strips that entered it. A resampled prior is redone whole.
+  const bool shift = prior_window_valid_ && (prior_aligned_ || !has_prior_) && std::llabs(dx) < n_ && std::llabs(dy) < n_;
   prior_window_valid_ = true;
   prior_gx0_ = gx0_, prior_gy0_ = gy0_;
+  if (!shift) {
+    redo_prior_cells(0, 0, n_ - 1, n_ - 1);
+    return;
+  }
+  const int sx = static_cast<int>(dx), sy = static_cast<int>(dy);
   const auto n = static_cast<std::size_t>(n_);
-  for (int j = 0; j < n_; ++j)
-    for (int i = 0; i < n_; ++i) {
+  // New cell (i, j) is old cell (i + sx, j + sy); rows in the order that reads a row before it is overwritten.
+  const int i_lo = std::max(0, -sx), i_hi = std::min(n_, n_ - sx);  // columns kept: [i_lo, i_hi)
+  const auto move_row = [&](int j) {
+    const std::size_t to = static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i_lo);
+    const std::size_t from = static_cast<std::size_t>(j + sy) * n + static_cast<std::size_t>(i_lo + sx);
+    const auto len = static_cast<std::size_t>(i_hi - i_lo);
+    std::memmove(prior_window_.data() + to, prior_window_.data() + from, len);
+    std::memmove(prior_near_.data() + to, prior_near_.data() + from, len);
+  };
+  if (sy >= 0) {
+    for (int j = 0; j + sy < n_; ++j) move_row(j);
+  } else {
+    for (int j = n_ - 1; j + sy >= 0; --j) move_row(j);
+  }
+  if (sx > 0) redo_prior_cells(n_ - sx, 0, n_ - 1, n_ - 1);
+  if (sx < 0) redo_prior_cells(0, 0, -sx - 1, n_ - 1);
+  if (sy > 0) redo_prior_cells(0, n_ - sy, n_ - 1, n_ - 1);
+  if (sy < 0) redo_prior_cells(0, 0, n_ - 1, -sy - 1);
+}
+
+void LocalClearanceMap::redo_prior_cells(int i0, int j0, int i1, int j1) noexcept {
+  const auto n = static_cast<std::size_t>(n_);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
       bool prior = false;
       if (prior_aligned_) {
         prior = prior_obstacle_cell(gx0_ + i, gy0_ + j);
@@ -146,38 +199,39 @@ void LocalClearanceMap::roll_prior() noexcept {
       prior_window_[static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)] = prior ? 1 : 0;
     }
   // Chessboard distance transform (two raster passes, exact for the L-infinity metric) over the
-  // window padded by kPriorReach: the nearest prior obstacle within that reach lies inside it.
-  const int m = n_ + 2 * kPriorReach;
+  // cells padded by kPriorReach: the nearest prior obstacle within that reach lies inside it.
+  const int pi0 = i0 - kPriorReach, pj0 = j0 - kPriorReach;
+  const int mw = i1 - i0 + 1 + 2 * kPriorReach, mh = j1 - j0 + 1 + 2 * kPriorReach;
   const auto far = static_cast<std::uint8_t>(kPriorReach + 1);
   std::uint8_t* d = prior_padded_.data();
-  const auto at = [&](int i, int j) -> std::uint8_t& { return d[static_cast<std::size_t>(j) * static_cast<std::size_t>(m) + static_cast<std::size_t>(i)]; };
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < m; ++i) at(i, j) = prior_obstacle_cell(gx0_ - kPriorReach + i, gy0_ - kPriorReach + j) ? 0 : far;
+  const auto at = [&](int i, int j) -> std::uint8_t& { return d[static_cast<std::size_t>(j) * static_cast<std::size_t>(mw) + static_cast<std::size_t>(i)]; };
+  for (int j = 0; j < mh; ++j)
+    for (int i = 0; i < mw; ++i) at(i, j) = prior_obstacle_cell(gx0_ + pi0 + i, gy0_ + pj0 + j) ? 0 : far;
   const auto relax = [&](std::uint8_t& v, std::uint8_t from) {
     if (from + 1 < v) v = static_cast<std::uint8_t>(from + 1);
   };
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < m; ++i) {
+  for (int j = 0; j < mh; ++j)
+    for (int i = 0; i < mw; ++i) {
       std::uint8_t& v = at(i, j);
       if (i > 0) relax(v, at(i - 1, j));
       if (j > 0) {
         relax(v, at(i, j - 1));
         if (i > 0) relax(v, at(i - 1, j - 1));
-        if (i + 1 < m) relax(v, at(i + 1, j - 1));
+        if (i + 1 < mw) relax(v, at(i + 1, j - 1));
       }
     }
-  for (int j = m - 1; j >= 0; --j)
-    for (int i = m - 1; i >= 0; --i) {
+  for (int j = mh - 1; j >= 0; --j)
+    for (int i = mw - 1; i >= 0; --i) {
       std::uint8_t& v = at(i, j);
-      if (i + 1 < m) relax(v, at(i + 1, j));
-      if (j + 1 < m) {
+      if (i + 1 < mw) relax(v, at(i + 1, j));
+      if (j + 1 < mh) {
         relax(v, at(i, j + 1));
-        if (i + 1 < m) relax(v, at(i + 1, j + 1));
+        if (i + 1 < mw) relax(v, at(i + 1, j + 1));
         if (i > 0) relax(v, at(i - 1, j + 1));
       }
     }
-  for (int j = 0; j < n_; ++j)
-    for (int i = 0; i < n_; ++i) prior_near_[static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)] = at(i + kPriorReach, j + kPriorReach);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) prior_near_[static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)] = at(i - pi0, j - pj0);
 }
 
 Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const SensorFrame& frame) noexcept {
@@ -264,33 +318,31 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   const int gap = static_cast<int>(std::ceil(config_.unmapped_prior_gap_m / res_ - 1e-9));
   roll_prior();
   int live = 0, unmapped = 0;
-  const std::int64_t n = n_;
-  const std::int64_t sx0 = ((gx0_ % n) + n) % n;
+  const auto row_cells = static_cast<std::size_t>(n_);
   for (int j = 0; j < n_; ++j) {
     const std::int64_t gy = gy0_ + j;
-    const std::int64_t sy = ((gy % n) + n) % n;
-    const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
+    const std::size_t row = static_cast<std::size_t>(j) * row_cells;
     std::uint8_t* out = mask_.data() + row;
     std::uint8_t* out_unmapped = unmapped_mask_.data() + row;
     const std::uint8_t* prior_row = prior_window_.data() + row;
     const std::uint8_t* near_row = prior_near_.data() + row;
-    std::int64_t sx = sx0;
-    for (int i = 0; i < n_; ++i) {
+    // A cell whose slot holds no hit of it is its prior cell, and not unmapped.
+    std::memcpy(out, prior_row, row_cells);
+    std::memset(out_unmapped, 0, row_cells);
+    for_each_held_in_row(hit_key_.data(), n_, gx0_, gy, [&](int i, std::size_t s) {
       const std::int64_t gx = gx0_ + i;
-      const auto s = static_cast<std::size_t>(sy * n + sx);
-      sx = sx + 1 == n ? 0 : sx + 1;
-      const bool held = hit_key_[s] == key_of(gx, gy);
       const double age = now - hit_time_[s];
-      const bool hit = held && age <= config_.hit_lifetime_s;
+      const bool hit = age <= config_.hit_lifetime_s;
       live += hit ? 1 : 0;
       const bool prior = prior_row[i] != 0;
       out[i] = (hit || prior) ? 1 : 0;
-      const bool recent_laser = held && hit_laser_[s] != 0 && age <= config_.unmapped_recent_s;
+      const bool recent_laser = hit_laser_[s] != 0 && age <= config_.unmapped_recent_s;
+      if (prior || !recent_laser) return;
       const bool near_prior = gap <= kPriorReach ? near_row[i] <= gap : near_prior_obstacle(gx, gy, gap);
-      const bool new_to_map = !prior && recent_laser && !near_prior;
-      out_unmapped[i] = new_to_map ? 1 : 0;
-      unmapped += new_to_map ? 1 : 0;
-    }
+      if (near_prior) return;
+      out_unmapped[i] = 1;
+      ++unmapped;
+    });
   }
   live_count_ = live;
   unmapped_count_ = unmapped;
@@ -324,28 +376,23 @@ void LocalClearanceMap::live_obstacles(LiveObstacles& out, double prior_gap_m) c
   out.truncated = false;
   if (!configured_) return;
   const int gap = std::isfinite(prior_gap_m) && prior_gap_m > 0.0 ? std::min(n_, static_cast<int>(std::ceil(prior_gap_m / res_ - 1e-9))) : 0;
-  const std::int64_t n = n_;
   const int centre = n_ / 2;  // the robot's cell (see update())
   // The prior's Chebyshev distances of this window (update() made them) answer the gap test.
   const bool rolled = prior_window_valid_ && prior_gx0_ == gx0_ && prior_gy0_ == gy0_ && gap <= kPriorReach;
-  const std::int64_t sx0 = ((gx0_ % n) + n) % n;
-  // Calls f(i, j) for the live cells in row-major order (ring-buffer slots advance with the cell).
+  // Calls f(i, j) for the live cells in row-major order, until f returns false.
   const auto for_each_live = [&](auto&& f) {
     for (int j = 0; j < n_; ++j) {
       const std::int64_t gy = gy0_ + j;
-      const std::int64_t sy = ((gy % n) + n) % n;
       const std::uint8_t* near_row = prior_near_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(n_);
-      std::int64_t sx = sx0;
-      for (int i = 0; i < n_; ++i) {
-        const std::int64_t gx = gx0_ + i;
-        const auto s = static_cast<std::size_t>(sy * n + sx);
-        sx = sx + 1 == n ? 0 : sx + 1;
-        // laser_hit(), written out: this runs for every window cell each cycle.
-        if (hit_key_[s] != key_of(gx, gy) || hit_laser_[s] == 0 || !(now_ - hit_time_[s] <= config_.hit_lifetime_s)) continue;
+      bool go_on = true;
+      for_each_held_in_row(hit_key_.data(), n_, gx0_, gy, [&](int i, std::size_t s) {
+        // laser_hit(), written out: this runs for every held cell each cycle.
+        if (!go_on || hit_laser_[s] == 0 || !(now_ - hit_time_[s] <= config_.hit_lifetime_s)) return;
         // (most live hits are the mapped walls themselves)
-        if (rolled ? near_row[i] <= gap : near_prior_obstacle(gx, gy, gap)) continue;
-        if (!f(i, j)) return;
-      }
+        if (rolled ? near_row[i] <= gap : near_prior_obstacle(gx0_ + i, gy, gap)) return;
+        go_on = f(i, j);
+      });
+      if (!go_on) return;
     }
   };
   // Two passes only when the window holds more than the capacity: count per Chebyshev ring

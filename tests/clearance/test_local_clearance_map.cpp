@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "clearance/map_fixtures.hpp"
 #include "walkmate/clearance/footprint_clearance.hpp"
@@ -255,6 +256,59 @@ TEST(LocalClearanceMap, HitsStayInPlaceWhileTheWindowRolls) {
       if (!local.is_obstacle(c, r)) continue;
       const double x = local.window_origin().x + (c + 0.5) * 0.05;
       EXPECT_NEAR(x, 1.025, 1e-6) << c << " " << r;
+    }
+  }
+}
+
+// The window's prior part is carried along when the window rolls a few cells and redone only in
+// the strips that enter it: after any sequence of rolls (a cell, diagonally, back, many cells,
+// off the map's edge) the window equals one set up afresh at the same pose, prior cells, unmapped
+// hits and the planner's live obstacles alike.
+TEST(LocalClearanceMap, RolledWindowEqualsAFreshOne) {
+  std::mt19937 rng(7);
+  OccupancyGrid prior(240, 200, 0.05, Pose2{-6.0, -5.0, 0.0}, Cell::free);
+  std::uniform_int_distribution<int> col(0, 239), row(0, 199);
+  for (int k = 0; k < 600; ++k) prior.set(col(rng), row(rng), Cell::occupied);
+  for (int k = 0; k < 200; ++k) prior.set(col(rng), row(rng), Cell::unknown);
+  OccupancyGrid world = prior;  // the prior plus obstacles it lacks
+  for (int k = 0; k < 400; ++k) world.set(col(rng), row(rng), Cell::occupied);
+  const SensorLayout layout = pepper_sensor_layout();
+  for (const bool unknown_is_obstacle : {false, true}) {
+    LocalClearanceConfig cfg = no_sonar();
+    cfg.unknown_is_obstacle = unknown_is_obstacle;
+    LocalClearanceMap rolled;
+    rolled.configure(cfg, Footprint{}, layout, &prior);
+    const std::vector<Pose2> path = {{0.0, 0.0, 0.0},   {0.05, 0.0, 0.1},  {0.1, 0.05, 0.2},   {0.07, 0.02, 0.3},
+                                     {-0.3, 0.4, 1.0},  {-0.3, -0.6, 2.0}, {1.9, -0.6, -1.0},  {1.9, 2.5, 0.5},
+                                     {5.5, 4.8, 2.5},   {5.3, 4.6, -2.0},  {-2.0, -1.0, 0.0}, {-2.04, -1.06, 0.7}};
+    double t = 0.0;
+    for (const Pose2& p : path) {
+      // Hits older than their lifetime are gone from both; the roll itself saw no beams.
+      t += cfg.hit_lifetime_s + 1.0;
+      ASSERT_EQ(rolled.update(t - 0.5, p, SensorFrame{}), Status::ok);
+      const SensorFrame seen = simulate(world, layout, p, t);
+      ASSERT_EQ(rolled.update(t, p, seen), Status::ok);
+      LocalClearanceMap fresh;
+      fresh.configure(cfg, Footprint{}, layout, &prior);
+      ASSERT_EQ(fresh.update(t, p, seen), Status::ok);
+      ASSERT_EQ(rolled.window_origin(), fresh.window_origin());
+      EXPECT_EQ(rolled.live_cells(), fresh.live_cells());
+      EXPECT_EQ(rolled.unmapped_cells(), fresh.unmapped_cells());
+      EXPECT_GT(fresh.unmapped_cells(), 0);
+      for (int r = 0; r < fresh.cells_per_side(); ++r)
+        for (int c = 0; c < fresh.cells_per_side(); ++c) ASSERT_EQ(rolled.is_obstacle(c, r), fresh.is_obstacle(c, r)) << c << " " << r;
+      for (const double gap : {0.0, 0.15, 0.5}) {
+        LiveObstacles a, b;
+        rolled.live_obstacles(a, gap);
+        fresh.live_obstacles(b, gap);
+        ASSERT_EQ(a.count, b.count) << gap;
+        for (int i = 0; i < a.count; ++i) EXPECT_EQ(a.points[static_cast<std::size_t>(i)], b.points[static_cast<std::size_t>(i)]);
+      }
+      for (int k = 0; k < 8; ++k) {
+        const Vec2 d{std::cos(k * kPi / 4), std::sin(k * kPi / 4)};
+        EXPECT_EQ(rolled.sweep_unmapped(p, d, DirectionFrame::map, 2.0).distance, fresh.sweep_unmapped(p, d, DirectionFrame::map, 2.0).distance);
+        EXPECT_EQ(rolled.clearance(p).distance, fresh.clearance(p).distance);
+      }
     }
   }
 }

@@ -146,6 +146,8 @@ class LocalClearanceMap {
   // capped at kPriorReach + 1 (what near_prior_obstacle() asks, for gaps up to kPriorReach).
   static constexpr int kPriorReach = 20;
   void roll_prior() noexcept;
+  // prior_window_ and prior_near_ of window cells [i0, i1] x [j0, j1] (of gx0_, gy0_).
+  void redo_prior_cells(int i0, int j0, int i1, int j1) noexcept;
   std::vector<std::uint8_t> prior_window_, prior_near_, prior_padded_;
   std::int64_t prior_gx0_ = 0, prior_gy0_ = 0;
   bool prior_window_valid_ = false;
