@@ -36,24 +36,49 @@ ClearanceResult query_clearance(const CellMask& m, const DistanceField& field, c
   double best = ub;
   bool found = false;
   PairResult pr, best_pr;
+  const auto visit = [&](int c, int r) {
+    if (!m.obstacle(c, r)) return;
+    const Box b = m.box(c, r);
+    // Cheap lower bounds first: from the circumscribed circle, then the separating axes.
+    if (box_point_distance(b, poly.center) - poly.radius > best) return;
+    int axis = 0;
+    if (sat_separation(poly, b, axis) > best) return;
+    exact_pair(poly, b, pr);
+    // Only results within ub count: cells beyond it were not all scanned (the box has
+    // radius ub + R), so a farther minimum would not be proven.
+    if (pr.signed_distance <= best && (!found || pr.signed_distance < best)) {
+      best = pr.signed_distance;
+      best_pr = pr;
+      out.cell_col = c;
+      out.cell_row = r;
+      found = true;
+    }
+  };
+  // Each row visits only the cells the circle test above could pass (an annulus): not those
+  // farther than best + R from the origin (best only shrinks), nor those nearer than the field
+  // distance, which are free. The bounds carry a cell and a relative 1e-9 of slack beyond
+  // rounding, so every cell left out is one visit() would pass over: the scan order and the
+  // result are unchanged.
+  const double inner = d0 - m.resolution;
   for (int r = r0; r <= r1; ++r) {
-    for (int c = c0; c <= c1; ++c) {
-      if (!m.obstacle(c, r)) continue;
-      const Box b = m.box(c, r);
-      // Cheap lower bounds first: from the circumscribed circle, then the separating axes.
-      if (box_point_distance(b, poly.center) - poly.radius > best) continue;
-      int axis = 0;
-      if (sat_separation(poly, b, axis) > best) continue;
-      exact_pair(poly, b, pr);
-      // Only results within ub count: cells beyond it were not all scanned (the box has
-      // radius ub + R), so a farther minimum would not be proven.
-      if (pr.signed_distance <= best && (!found || pr.signed_distance < best)) {
-        best = pr.signed_distance;
-        best_pr = pr;
-        out.cell_col = c;
-        out.cell_row = r;
-        found = true;
+    const double dy = std::max({r * m.resolution - poly.center.y, poly.center.y - (r + 1) * m.resolution, 0.0});
+    const double outer = (best + poly.radius) * (1.0 + 1e-9) + 1e-9;
+    if (dy > outer) continue;
+    const double half = std::sqrt(std::max(outer * outer - dy * dy, 0.0)) * (1.0 + 1e-9) + 1e-9;
+    const int ca = std::max(c0, cell_floor(poly.center.x - half, inv) - 1);
+    const int cb = std::min(c1, cell_floor(poly.center.x + half, inv) + 1);
+    int sa = cb + 1, sb = cb;  // the free cells [sa, sb] of the row, none by default
+    if (inner > dy) {
+      const double hin = std::sqrt(inner * inner - dy * dy);
+      sa = cell_floor(poly.center.x - hin, inv) + 1;
+      sb = cell_floor(poly.center.x + hin, inv) - 1;
+    }
+    for (int c = ca; c <= cb; ++c) {
+      if (c >= sa && c <= sb) {
+        c = sb;
+        continue;
       }
+      visit(c, r);
     }
   }
   if (!found) {

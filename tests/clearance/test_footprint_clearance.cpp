@@ -2,6 +2,8 @@
 // every obstacle cell square) and against raw FCL (convex prism vs fcl::OcTree).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "clearance/map_fixtures.hpp"
@@ -98,6 +100,83 @@ void check_against_brute_force(const std::string& name, std::uint32_t seed, int 
   ::testing::Test::RecordProperty("separated", separated);
   ::testing::Test::RecordProperty("beyond_range", beyond);
 }
+
+// The query visits each row's annulus of cells only (between the field distance and best + R):
+// bit for bit the result of visiting every cell of the bounding square in the same order (the
+// loop it replaced, written out here), witnesses and the winning cell included.
+ClearanceResult full_square_scan(const FootprintClearance& fc, const OccupancyGrid& g, const Footprint& fp, const Pose2& map_T_base,
+                                 double range_m) {
+  using namespace clearance_detail;
+  ClearanceResult out;
+  const Pose2& t = g.map_T_grid();
+  const Vec2 p = rotate(map_T_base.position() - t.position(), -t.yaw);
+  PlacedPolygon poly;
+  place(fp, Pose2{p.x, p.y, map_T_base.yaw - t.yaw}, poly);
+  const double res = g.resolution();
+  const double d0 = fc.field().distance(map_T_base.position());
+  const double ub = std::min(d0 + res, range_m);
+  const double reach = ub + poly.radius;
+  const auto cell = [&](double v) { return static_cast<int>(std::clamp(std::floor(v * (1.0 / res)), -1e8, 1e8)); };
+  const int c0 = cell(poly.center.x - reach), c1 = cell(poly.center.x + reach);
+  const int r0 = cell(poly.center.y - reach), r1 = cell(poly.center.y + reach);
+  double best = ub;
+  bool found = false;
+  PairResult pr, best_pr;
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c) {
+      if (!fc.is_obstacle(c, r)) continue;
+      const Box b{c * res, r * res, (c + 1) * res, (r + 1) * res};
+      if (box_point_distance(b, poly.center) - poly.radius > best) continue;
+      int axis = 0;
+      if (sat_separation(poly, b, axis) > best) continue;
+      exact_pair(poly, b, pr);
+      if (pr.signed_distance <= best && (!found || pr.signed_distance < best)) {
+        best = pr.signed_distance, best_pr = pr, found = true;
+        out.cell_col = c, out.cell_row = r;
+      }
+    }
+  if (!found) {
+    out.beyond_range = true;
+    out.distance = std::max(ub, d0 - poly.radius);
+    return out;
+  }
+  out.distance = best;
+  out.in_collision = best <= 0.0;
+  out.robot_point = t.transform(best_pr.on_polygon);
+  out.obstacle_point = t.transform(best_pr.on_box);
+  out.direction = t.rotate_vector(best_pr.direction);
+  return out;
+}
+
+void check_against_full_scan(const std::string& name, std::uint32_t seed) {
+  const OccupancyGrid g = test::load_map(name);
+  const Footprint fp;
+  for (const double range : {0.4, 1.5}) {
+    ClearanceConfig cfg;
+    cfg.query_range_m = range;
+    cfg.field_max_distance_m = 2.0;
+    FootprintClearance fc;
+    fc.configure(g, fp, cfg);
+    int found = 0;
+    for (const Pose2& pose : sample_poses(g, 3000, seed)) {
+      const ClearanceResult a = fc.clearance(pose), b = full_square_scan(fc, g, fp, pose, range);
+      SCOPED_TRACE(name + " pose " + std::to_string(pose.x) + " " + std::to_string(pose.y) + " " + std::to_string(pose.yaw));
+      ASSERT_EQ(a.distance, b.distance);
+      ASSERT_EQ(a.beyond_range, b.beyond_range);
+      ASSERT_EQ(a.in_collision, b.in_collision);
+      ASSERT_EQ(a.cell_col, b.cell_col);
+      ASSERT_EQ(a.cell_row, b.cell_row);
+      ASSERT_EQ(a.robot_point, b.robot_point);
+      ASSERT_EQ(a.obstacle_point, b.obstacle_point);
+      ASSERT_EQ(a.direction, b.direction);
+      found += a.beyond_range ? 0 : 1;
+    }
+    EXPECT_GT(found, 1000) << name << " " << range;
+  }
+}
+
+TEST(FootprintClearance, AnnulusScanEqualsFullSquareScanAafCareHome) { check_against_full_scan("aaf_care_home", 31); }
+TEST(FootprintClearance, AnnulusScanEqualsFullSquareScanRotatedMitStata) { check_against_full_scan("mit_stata_basement", 32); }
 
 TEST(FootprintClearance, EqualsBruteForceIntelLab) { check_against_brute_force("intel_lab", 21, 1500, 10); }
 TEST(FootprintClearance, EqualsBruteForceG4sOffice) { check_against_brute_force("g4s_office", 22, 1500, 10); }
