@@ -169,12 +169,14 @@ void DistanceField::set_geometry(int width, int height, double resolution, const
   margin_m_ = kMarginCells * resolution + kStorageSlack_m;
 }
 
-void DistanceField::build(const OccupancyGrid& grid, bool unknown_is_obstacle, double max_distance_m) {
+void DistanceField::build(const OccupancyGrid& grid, bool unknown_is_obstacle, double max_distance_m, FieldReuse reuse) {
   set_geometry(grid.width(), grid.height(), grid.resolution(), grid.map_T_grid(), max_distance_m);
   unknown_is_obstacle_ = unknown_is_obstacle;
   window_seed_.clear();
+  content_key_ = 0;
   BuiltFields& built = BuiltFields::instance();
-  if (const BuiltFields::Found f = built.find(grid, unknown_is_obstacle, max_distance_m); f.distances) {
+  const bool share = reuse == FieldReuse::shared;
+  if (const BuiltFields::Found f = share ? built.find(grid, unknown_is_obstacle, max_distance_m) : BuiltFields::Found{}; f.distances) {
     const float cap = static_cast<float>(max_distance_m_);
     distances_.resize(f.distances->size());
     std::transform(f.distances->begin(), f.distances->end(), distances_.begin(), [&](float v) { return std::min(v, cap); });
@@ -190,7 +192,7 @@ void DistanceField::build(const OccupancyGrid& grid, bool unknown_is_obstacle, d
   };
   compute_vertices(is_obstacle, width_, height_, 0, 0, width_, height_, 0, 0, width_, height_, resolution_,
                    max_distance_m_, b, distances_.data());
-  content_key_ = built.store(grid, unknown_is_obstacle, max_distance_m_, distances_);
+  if (share) content_key_ = built.store(grid, unknown_is_obstacle, max_distance_m_, distances_);
 }
 
 void DistanceField::update_region(const OccupancyGrid& grid, Vec2 lo, Vec2 hi) {

@@ -21,11 +21,11 @@ std::string check(const ClearanceConfig& c) {
 }
 
 void FootprintClearance::configure(const OccupancyGrid& grid, const Footprint& footprint,
-                                   const ClearanceConfig& config) {
+                                   const ClearanceConfig& config, FieldReuse reuse) {
   const std::string problem = check(config);
   if (!problem.empty()) throw InputError("", "clearance", "", problem);
   if (grid.empty()) throw InputError("", "clearance.grid", "", "the occupancy grid is empty");
-  field_.build(grid, config.unknown_is_obstacle, config.field_max_distance_m);
+  field_.build(grid, config.unknown_is_obstacle, config.field_max_distance_m, reuse);
   config_ = config;
   footprint_ = footprint;
   width_ = grid.width();

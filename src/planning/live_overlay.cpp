@@ -42,7 +42,9 @@ void LiveOverlay::build(const LiveObstacles& obstacles, double reach, const Foot
   cc.unknown_is_obstacle = false;
   cc.query_range_m = reach;
   cc.field_max_distance_m = 2.0 * reach;
-  exact_.configure(grid, footprint, cc);
+  // A grid of this snapshot only: sharing its field would push the maps' fields out of the
+  // process-wide store (every controller after would rebuild them).
+  exact_.configure(grid, footprint, cc, FieldReuse::none);
   empty_ = false;
 }
 

@@ -66,5 +66,29 @@ TEST(DistanceFieldReuse, AChangedGridIsBuiltAfresh) {
   EXPECT_EQ(after.content_key(), 0u);
 }
 
+// A live overlay's grid is new each time: built without the store (FieldReuse::none) it gives the
+// same distances, no key, and leaves the maps' stored fields where they were (stored, a few
+// overlays pushed the map out and every controller after rebuilt it).
+TEST(DistanceFieldReuse, OneOffGridsKeepOutOfTheStore) {
+  const OccupancyGrid map = random_room(9);
+  DistanceField first;
+  first.build(map, true, 2.0);
+  ASSERT_NE(first.content_key(), 0u);
+  for (std::uint32_t k = 0; k < 10; ++k) {
+    const OccupancyGrid overlay = random_room(100 + k);
+    DistanceField once, stored;
+    once.build(overlay, true, 2.0, FieldReuse::none);
+    EXPECT_EQ(once.content_key(), 0u);
+    if (k == 0) {
+      stored.build(overlay, true, 2.0);  // the same grid through the store: the same field
+      expect_same_field(once, stored);
+    }
+  }
+  DistanceField again;
+  again.build(map, true, 2.0);
+  EXPECT_EQ(again.content_key(), first.content_key());  // still stored: copied, not rebuilt
+  expect_same_field(first, again);
+}
+
 }  // namespace
 }  // namespace walkmate

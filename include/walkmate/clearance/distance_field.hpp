@@ -23,6 +23,12 @@
 
 namespace walkmate {
 
+/// Whether DistanceField::build() shares its work with other builds of the same grid.
+enum class FieldReuse {
+  shared,  ///< look the grid up among the last few built (process-wide), store the result there
+  none,    ///< a one-off grid (a live overlay): build it, and keep it out of the shared store
+};
+
 class DistanceField {
  public:
   DistanceField() = default;
@@ -31,8 +37,10 @@ class DistanceField {
   /// unknown_is_obstacle (the default: unknown is not traversable). Distances saturate at
   /// max_distance_m. Outside the grid everything is an obstacle (distance 0).
   /// Builds of a grid built before (the last few grids, process-wide, thread-safe) copy that
-  /// result, so every controller of a benchmark run shares the work of the first.
-  void build(const OccupancyGrid& grid, bool unknown_is_obstacle = true, double max_distance_m = 5.0);
+  /// result, so every controller of a benchmark run shares the work of the first (unless
+  /// reuse is none: the distances are the same, only content_key() stays 0).
+  void build(const OccupancyGrid& grid, bool unknown_is_obstacle = true, double max_distance_m = 5.0,
+             FieldReuse reuse = FieldReuse::shared);
 
   /// Recomputes only the cells whose distance can change when the cells in the map-frame box
   /// [lo, hi] changed in `grid` (same geometry as the grid the field was built from).

@@ -32,7 +32,8 @@ class FootprintClearance {
  public:
   FootprintClearance() = default;
   /// Builds the obstacle mask and the distance field (allocates). Throws InputError.
-  void configure(const OccupancyGrid& grid, const Footprint& footprint, const ClearanceConfig& config = {});
+  void configure(const OccupancyGrid& grid, const Footprint& footprint, const ClearanceConfig& config = {},
+                 FieldReuse reuse = FieldReuse::shared);
   bool configured() const noexcept { return !mask_.empty(); }
 
   /// Exact signed clearance of the footprint at map_T_base. Unconfigured: in collision.
