@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace walkmate::sim {
@@ -204,13 +206,37 @@ double World::map_distance(const Polygon& shape_map, Vec2 centre, double bound_r
         best_point_grid = on_sq;
       }
     };
+    // visit() for columns ca..cb of a row, in order. visit() passes over free cells, and inside the
+    // grid eight free cells in a row are one zero word (Cell::free is 0): skipped at once.
+    const auto visit_run = [&](int row, int ca, int cb, double cy) {
+      int col = ca;
+      if (row >= 0 && row < height) {
+        for (; col <= cb && col < 0; ++col) visit(col, row, cy);
+        const int last = std::min(cb, width - 1);
+        const Cell* line = cells + static_cast<std::size_t>(row) * static_cast<std::size_t>(width);
+        while (col <= last) {
+          if (col + 8 <= last + 1) {
+            std::uint64_t word = 0;
+            std::memcpy(&word, line + col, sizeof word);
+            if (word == 0) {
+              col += 8;
+              continue;
+            }
+          }
+          if (line[col] != Cell::free) visit(col, row, cy);
+          ++col;
+        }
+      }
+      for (; col <= cb; ++col) visit(col, row, cy);
+    };
+    static_assert(static_cast<int>(Cell::free) == 0 && sizeof(Cell) == 1, "free cells are zero bytes");
     for (int row = r0; row <= r1; ++row) {
       const double cy = (row + 0.5) * res;
       if (scanned && row >= pr0 && row <= pr1) {
-        for (int col = c0; col < pc0; ++col) visit(col, row, cy);
-        for (int col = std::max(pc1 + 1, c0); col <= c1; ++col) visit(col, row, cy);
+        visit_run(row, c0, pc0 - 1, cy);
+        visit_run(row, std::max(pc1 + 1, c0), c1, cy);
       } else {
-        for (int col = c0; col <= c1; ++col) visit(col, row, cy);
+        visit_run(row, c0, c1, cy);
       }
     }
     scanned = true;

@@ -165,3 +165,42 @@ TEST(SimWorld, CareHomeCorridorWidthFromRays) {
   const TruthDistance d = w.distance(footprint_at({-25.0, -70.2, 0.0}), false);
   EXPECT_NEAR(d.distance, std::min(up, down) - 0.237, 0.06);
 }
+
+// The truth distance to the map skips cells it can prove are farther than the best so far (and
+// runs of free cells a word at a time): its distance is the least over every solid cell within
+// reach measured exactly, and its nearest point lies on that cell at that distance.
+TEST(SimWorld, MapDistanceEqualsEveryCellMeasured) {
+  const OccupancyGrid grid = load_map_server(WALKMATE_MAPS_DIR "/aaf_care_home.yaml");
+  const World w(grid, {});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(-31.0, -14.0), uy(-72.0, -66.0), yaw(-kPi, kPi);
+  const double res = grid.resolution();
+  int near_walls = 0;
+  for (int k = 0; k < 30;) {
+    const Pose2 pose{ux(rng), uy(rng), yaw(rng)};
+    if (grid.at_world(pose.position()) != Cell::free) continue;  // mostly clear of the walls
+    ++k;
+    const Polygon shape = footprint_at(pose);
+    const TruthDistance d = w.distance(shape, false);
+    double best = World::kMaxQueryDistance;
+    int c0 = 0, r0 = 0;
+    ASSERT_TRUE(grid.world_to_cell(pose.position(), c0, r0));
+    const int reach = static_cast<int>(std::ceil((World::kMaxQueryDistance + 0.5) / res));
+    for (int r = r0 - reach; r <= r0 + reach; ++r)
+      for (int c = c0 - reach; c <= c0 + reach; ++c) {
+        if (grid.contains(c, r) && grid.at(c, r) == Cell::free) continue;
+        // In the grid frame, as World measures.
+        const double x0 = c * res, y0 = r * res;
+        const Polygon square = {{x0, y0}, {x0 + res, y0}, {x0 + res, y0 + res}, {x0, y0 + res}};
+        Polygon shape_grid = shape;
+        for (Vec2& v : shape_grid) v = grid.map_T_grid().inverse_transform(v);
+        best = std::min(best, polygon_distance(shape_grid, square));
+      }
+    ASSERT_EQ(d.distance, best) << pose.x << " " << pose.y << " " << pose.yaw;
+    if (best > 0.0 && best < World::kMaxQueryDistance) {  // (an overlap's point is a cell corner)
+      ++near_walls;
+      EXPECT_NEAR(point_polygon_distance(shape, d.nearest_point), best, 1e-9);
+    }
+  }
+  EXPECT_GE(near_walls, 10);
+}
