@@ -1,7 +1,10 @@
 // World truth geometry against hand-computed cases, and ray casts on a real map.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "walkmate/map/occupancy_grid.hpp"
 #include "walkmate/sim/polygon.hpp"
@@ -36,6 +39,57 @@ TEST(SimPolygon, PointAndPolygonDistancesByHand) {
   EXPECT_NEAR(ray_polygon({-1.0, 0.5}, {1.0, 0.0}, sq, 5.0), 1.0, 1e-12);
   EXPECT_LT(ray_polygon({-1.0, 2.0}, {1.0, 0.0}, sq, 5.0), 0.0);
   EXPECT_NEAR(ray_circle({0.0, 0.0}, {1.0, 0.0}, {3.0, 0.0}, 0.5, 5.0), 2.5, 1e-12);
+}
+
+// The pair distances skip the square root of pairs that cannot beat the best so far, and
+// World::map_distance() measures cells it knows are apart with the disjoint case alone: both
+// must give bit for bit the distance and nearest point of measuring every pair.
+TEST(SimPolygon, PrunedDistancesEqualEveryPairMeasured) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), yaw(-kPi, kPi);
+  const Polygon shell = pepper_shell_footprint();
+  const Polygon cell = {{0, 0}, {0.05, 0}, {0.05, 0.05}, {0, 0.05}};
+  const auto every_pair = [](const Polygon& a, const Polygon& b, Vec2& on_b) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        const Vec2 p = b[j], q = b[(j + 1) % b.size()];
+        const double l2 = squared_norm(q - p);
+        const Vec2 c = p + (q - p) * (l2 > 0.0 ? std::clamp(dot(a[i] - p, q - p) / l2, 0.0, 1.0) : 0.0);
+        if (norm(a[i] - c) < best) best = norm(a[i] - c), on_b = c;
+      }
+    for (std::size_t j = 0; j < b.size(); ++j)
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const double d = point_segment_distance(b[j], a[i], a[(i + 1) % a.size()]);
+        if (d < best) best = d, on_b = b[j];
+      }
+    return best;
+  };
+  int disjoint = 0;
+  for (int k = 0; k < 5000; ++k) {
+    Polygon a, b;
+    transform_polygon(shell, Pose2{0.0, 0.0, yaw(rng)}, a);
+    transform_polygon(k % 2 == 0 ? cell : shell, Pose2{u(rng), u(rng), yaw(rng)}, b);
+    Vec2 on_full{}, on_pruned{};
+    const double d = polygon_distance(a, b, &on_pruned);
+    if (d == 0.0) continue;
+    ++disjoint;
+    ASSERT_EQ(d, every_pair(a, b, on_full));
+    ASSERT_EQ(on_pruned, on_full);
+    // Below a bound: the same; at or above it: the bound, nearest point untouched.
+    Vec2 on_bound{-7.0, -7.0};
+    ASSERT_EQ(disjoint_polygon_distance(a, b, d * 1.5, &on_bound), d);
+    ASSERT_EQ(on_bound, on_full);
+    on_bound = {-7.0, -7.0};
+    ASSERT_EQ(disjoint_polygon_distance(a, b, d, &on_bound), d);
+    ASSERT_EQ(on_bound, (Vec2{-7.0, -7.0}));
+    // The point distance: the least over the edges, as measured edge by edge.
+    const Vec2 p = b[0];
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < a.size(); ++i) best = std::min(best, point_segment_distance(p, a[i], a[(i + 1) % a.size()]));
+    ASSERT_EQ(point_polygon_distance(a, p), best);
+  }
+  EXPECT_GT(disjoint, 3000);
 }
 
 TEST(SimWorld, FootprintToMapCellByHand) {
@@ -110,4 +164,43 @@ TEST(SimWorld, CareHomeCorridorWidthFromRays) {
   EXPECT_NEAR(up + down, 1.90, 0.1);
   const TruthDistance d = w.distance(footprint_at({-25.0, -70.2, 0.0}), false);
   EXPECT_NEAR(d.distance, std::min(up, down) - 0.237, 0.06);
+}
+
+// The truth distance to the map skips cells it can prove are farther than the best so far (and
+// runs of free cells a word at a time): its distance is the least over every solid cell within
+// reach measured exactly, and its nearest point lies on that cell at that distance.
+TEST(SimWorld, MapDistanceEqualsEveryCellMeasured) {
+  const OccupancyGrid grid = load_map_server(WALKMATE_MAPS_DIR "/aaf_care_home.yaml");
+  const World w(grid, {});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(-31.0, -14.0), uy(-72.0, -66.0), yaw(-kPi, kPi);
+  const double res = grid.resolution();
+  int near_walls = 0;
+  for (int k = 0; k < 30;) {
+    const Pose2 pose{ux(rng), uy(rng), yaw(rng)};
+    if (grid.at_world(pose.position()) != Cell::free) continue;  // mostly clear of the walls
+    ++k;
+    const Polygon shape = footprint_at(pose);
+    const TruthDistance d = w.distance(shape, false);
+    double best = World::kMaxQueryDistance;
+    int c0 = 0, r0 = 0;
+    ASSERT_TRUE(grid.world_to_cell(pose.position(), c0, r0));
+    const int reach = static_cast<int>(std::ceil((World::kMaxQueryDistance + 0.5) / res));
+    for (int r = r0 - reach; r <= r0 + reach; ++r)
+      for (int c = c0 - reach; c <= c0 + reach; ++c) {
+        if (grid.contains(c, r) && grid.at(c, r) == Cell::free) continue;
+        // In the grid frame, as World measures.
+        const double x0 = c * res, y0 = r * res;
+        const Polygon square = {{x0, y0}, {x0 + res, y0}, {x0 + res, y0 + res}, {x0, y0 + res}};
+        Polygon shape_grid = shape;
+        for (Vec2& v : shape_grid) v = grid.map_T_grid().inverse_transform(v);
+        best = std::min(best, polygon_distance(shape_grid, square));
+      }
+    ASSERT_EQ(d.distance, best) << pose.x << " " << pose.y << " " << pose.yaw;
+    if (best > 0.0 && best < World::kMaxQueryDistance) {  // (an overlap's point is a cell corner)
+      ++near_walls;
+      EXPECT_NEAR(point_polygon_distance(shape, d.nearest_point), best, 1e-9);
+    }
+  }
+  EXPECT_GE(near_walls, 10);
 }
