@@ -101,11 +101,12 @@ struct IntentEstimator::Impl final : detail::EventSink {
                       a.threshold_max);
   }
 
+  // Only what the estimate cannot be computed from. Whether a reading is physically plausible
+  // (angle ranges, a current at the torque limit, temperatures) is the safety layer's judgement
+  // (SafetySettings), made once: a strong push saturating the knee is a reading, not a fault.
   static bool valid(const JointState& s) noexcept {
-    return std::isfinite(s.commanded) && std::isfinite(s.sensed) && std::fabs(s.commanded) < 3.2 &&
-           std::fabs(s.sensed) < 3.2 && std::isfinite(s.current) && s.current >= 0.0 && s.current < 50.0 &&
-           std::isfinite(s.temperature) && s.temperature > -50.0 && s.temperature < 200.0 &&
-           s.temperature_status >= 0 && s.temperature_status <= 3;
+    return std::isfinite(s.commanded) && std::isfinite(s.sensed) && std::isfinite(s.current) &&
+           std::isfinite(s.temperature) && s.temperature_status >= 0 && s.temperature_status <= 3;
   }
 
   IntentOutput update(double now, const JointSignals& js, const ContactSensors& cs) noexcept;
@@ -339,13 +340,17 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   for (std::size_t j = 0; j < kN; ++j) theta_err[j] = theta_raw[j] - theta_offset[j];
   // Gravity's moment grows with the tilt. The upper body above the hip tilts with both pitch
   // joints, so the hip pitch's share couples into the knee and the knee's error into the hip.
-  std::array<double, kN> tilt = theta_err;
-  tilt[kHipPitch] = theta_err[kKnee] + theta_err[kHipPitch];
+  // Beyond gravity_tilt_max the deflection is the push's, not the weight's (a saturated motor).
+  const double tilt_max = cfg.detection.gravity_tilt_max;
+  const auto weight_tilt = [tilt_max](double a) { return std::clamp(a, -tilt_max, tilt_max); };
+  std::array<double, kN> tilt{};
+  for (std::size_t j = 0; j < kN; ++j) tilt[j] = weight_tilt(theta_err[j]);
+  tilt[kHipPitch] = weight_tilt(theta_err[kKnee] + theta_err[kHipPitch]);
   for (std::size_t j = 0; j < kN; ++j) {
     const JointModel& jm = cfg.joints[j];
     const double tau_f = -jm.coulomb * std::tanh(velocity[j] / cfg.detection.friction_velocity) - jm.viscous * velocity[j];
     double tau_hold = tau_m[j] + jm.gravity_stiffness * tilt[j];
-    if (j == kKnee) tau_hold += cfg.joints[kHipPitch].gravity_stiffness * theta_err[kHipPitch];
+    if (j == kKnee) tau_hold += cfg.joints[kHipPitch].gravity_stiffness * weight_tilt(theta_err[kHipPitch]);
     const double tau_ext = tau_filter[j].step(load[j] - tau_f - tau_hold);
     out.motion[j] = {tau_ext, theta_filter[j].step(theta_err[j])};
     const JointInput& in = profile.inputs[j];

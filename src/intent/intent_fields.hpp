@@ -49,6 +49,9 @@ void fields(V& v, DetectionConfig& c) {
   v.number("velocity_cutoff_hz", c.velocity_cutoff_hz, in(0.1, 25.0), "Hz",
            "Low-pass of the joint velocity the friction model uses; at most the Nyquist frequency.");
   v.number("friction_velocity", c.friction_velocity, above(0.0, 10.0), "rad/s", "Smoothing of sign(velocity) in tau_f.");
+  v.number("gravity_tilt_max", c.gravity_tilt_max, above(0.0, 0.5), "rad",
+           "The weight's moment grows with the tilt up to this; beyond it a joint is driven past what its motor "
+           "holds (a push at the torque limit), not tilted by its weight.");
 }
 
 template <class V>

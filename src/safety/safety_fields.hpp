@@ -58,7 +58,8 @@ void fields(V& v, SafetySettings& c) {
     }
   });
   v.number("angle_margin_rad", c.angle_margin_rad, in(0.0, 1.0), "rad", "Encoder overshoot allowed beyond the URDF limits.");
-  v.number("max_current_a", c.max_current_a, in(0.1, 100.0), "A", "A joint current above this is invalid.");
+  v.number("max_current_a", c.max_current_a, in(0.1, 100.0), "A", "A joint current above this is invalid: above every leg motor's current at its torque limit "
+           "(the knee: 12.8 A), which a strong push reaches.");
   v.section("temperature_c", "Plausible motor temperatures.",
             [&](auto& s) { fields(s, c.temperature_c, schema::in(-100.0, 300.0), "deg C"); });
   v.number("frozen_after_s", c.frozen_after_s, in(0.05, 60.0), "s",

@@ -47,6 +47,11 @@ struct DetectionConfig {
   double sign_deadzone = 0.00154;
   double velocity_cutoff_hz = 5.0; ///< low-pass of the joint velocity used by the friction model
   double friction_velocity = 0.02; ///< rad/s smoothing of sign(velocity) in tau_f
+  /// rad: the weight's moment is modelled as growing with the tilt (gravity_stiffness) up to this
+  /// tilt. The servo holds its joint within a few hundredths of a radian (the knee saturates at
+  /// about 0.05 rad); a joint driven further is a push stronger than its motor, whose current is
+  /// at the torque limit: counting that deflection as weight would cancel the push.
+  double gravity_tilt_max = 0.06;
 };
 
 struct AdaptationConfig {

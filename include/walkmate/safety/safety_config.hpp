@@ -52,7 +52,11 @@ struct SafetySettings {
       JointRange{-0.514872, 0.514872}, JointRange{-1.03847, 1.03847}, JointRange{-0.514872, 0.514872},
       JointRange{-2.08567, 2.08567}, JointRange{-0.706858, 0.637045}};
   double angle_margin_rad = 0.05;    ///< encoder overshoot allowed beyond the URDF limits
-  double max_current_a = 10.0;       ///< |current| above this is invalid
+  /// |current| above this is invalid. A motor held at its torque limit is a strong push, not a
+  /// broken sensor: the knee saturates at 27.7 N m / (0.02 N m/A x 108.33) = 12.8 A (URDF effort
+  /// and gear ratio, docs/pepper-platform.md 5), so the bound lies above every leg joint's
+  /// saturation current with room for the shunt's noise.
+  double max_current_a = 16.0;
   JointRange temperature_c{-20.0, 150.0};  ///< plausible motor temperatures
   /// A joint whose sensed angle and current both repeat bit for bit for this long is frozen
   /// (a shunt current always has noise). Only the joints in frozen_watch are watched: the
