@@ -387,9 +387,9 @@ safety:
     # The stop holds until every guarded joint is below stop_c - this. (deg C, in [0, 200])
     hysteresis_c: 3
     # Speed factor just below stop_c (linear from 1 at warn_c). (in [0, 1])
-    min_factor: 0.3
+    min_factor: 1
     # Speed factor per ALMemory temperature status 0..3; 0 means thermal_stop. (each in [0, 1])
-    status_factor: [1, 0.6, 0, 0]
+    status_factor: [1, 1, 0, 0]
   # The stop decelerates over at most this per step. (s, in [0.001, 1])
   max_dt_s: 0.1
 

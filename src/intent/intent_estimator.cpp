@@ -411,7 +411,11 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   if (ready && profile.adapt && dt > 0.0) {
     const AdaptationConfig& a = cfg.adaptation;
     if (pushing) {
-      push_level += ema_alpha(dt, a.time_constant) * (magnitude - push_level);
+      // A warm knee outranks personalisation (finding 6 over 7): the push level relaxes to at most
+      // the reference, giving back the gain a hard push took, so the walk takes a lighter push.
+      // Learning the hard push would lower the gain and the same walk would load the knee more.
+      const double learned = thermal.state() == ThermalState::normal ? magnitude : std::min(magnitude, a.reference_force);
+      push_level += ema_alpha(dt, a.time_constant) * (learned - push_level);
     } else if (magnitude < (1.0 - d.hysteresis) * threshold) {
       noise_floor += ema_alpha(dt, a.noise_time_constant) * (magnitude - noise_floor);
     }

@@ -172,7 +172,11 @@ TEST(SafetyMonitor, BumperLatchHoldsUntilReset) {
 }
 
 TEST(SafetyMonitor, ThermalGuard) {
-  auto m = configured();
+  // A guard configured to slow as well as stop (the defaults do not slow: see ThermalConfig).
+  SafetyConfig c;
+  c.thermal.min_factor = 0.3;
+  c.thermal.status_factor = {1.0, 0.6, 0.0, 0.0};
+  auto m = configured(c);
   auto at = [&](double t, double knee_c, int status = 0, double hip_roll_c = 40.0) {
     StepInput in = test::valid_input(t, static_cast<int>(t * 50));
     in.joints.value[JointId::knee_pitch].temperature = knee_c;
@@ -204,6 +208,25 @@ TEST(SafetyMonitor, ThermalGuard) {
   EXPECT_NEAR(v.speed_factor, 1.0 - 0.7 * 0.69, 1e-9);
   v = at(0.18, 40.0, 0, 95.0);  // hip roll is not guarded by default
   EXPECT_EQ(v.status, Status::ok);
+}
+
+TEST(SafetyMonitor, DefaultThermalGuardStopsAtStatus2WithoutSlowingBefore) {
+  auto m = configured();
+  auto at = [&](double t, double knee_c, int status) {
+    StepInput in = test::valid_input(t, static_cast<int>(t * 50));
+    in.joints.value[JointId::knee_pitch].temperature = knee_c;
+    in.joints.value[JointId::knee_pitch].temperature_status = status;
+    SafetyVerdict v;
+    m.assess(in, v);
+    return v;
+  };
+  // Warm, Pepper's first stage (status 1): the walk goes on at full speed.
+  SafetyVerdict v = at(0.02, 65.0, 1);
+  EXPECT_EQ(v.status, Status::ok);
+  EXPECT_DOUBLE_EQ(v.speed_factor, 1.0);
+  // Status 2 (Pepper's body safe resting follows): the real limit, the guard stops first.
+  v = at(0.04, 68.0, 2);
+  EXPECT_EQ(v.status, Status::thermal_stop);
 }
 
 TEST(SafetyMonitor, StopDistanceRule) {

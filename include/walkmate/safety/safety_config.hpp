@@ -36,9 +36,14 @@ struct ThermalConfig {
   double warn_c = 60.0;      ///< the speed factor starts falling above this temperature
   double stop_c = 70.0;      ///< thermal_stop at or above this temperature
   double hysteresis_c = 3.0; ///< the stop holds until every guarded joint is below stop_c - this
-  double min_factor = 0.3;   ///< speed factor just below stop_c (linear from 1 at warn_c)
-  /// Speed factor per ALMemory temperature status 0..3; 0 means thermal_stop.
-  std::array<double, 4> status_factor{1.0, 0.6, 0.0, 0.0};
+  /// Speed factor just below stop_c (linear from 1 at warn_c). 1 by default: the knee's heat is
+  /// the person's push, and a base held slower than the person walks is pushed harder, so a
+  /// warm knee is answered by a lighter push (the estimator's gain) and the request to lean
+  /// less, not by slowing; lower it to slow the base as well.
+  double min_factor = 1.0;
+  /// Speed factor per ALMemory temperature status 0..3; 0 means thermal_stop (status 2, Pepper's
+  /// "body safe resting", is the real limit).
+  std::array<double, 4> status_factor{1.0, 1.0, 0.0, 0.0};
 };
 
 /// The safety layer's own settings (the controller's configuration tree holds these).
