@@ -36,9 +36,14 @@ struct ThermalConfig {
   double warn_c = 60.0;      ///< the speed factor starts falling above this temperature
   double stop_c = 70.0;      ///< thermal_stop at or above this temperature
   double hysteresis_c = 3.0; ///< the stop holds until every guarded joint is below stop_c - this
-  double min_factor = 0.3;   ///< speed factor just below stop_c (linear from 1 at warn_c)
-  /// Speed factor per ALMemory temperature status 0..3; 0 means thermal_stop.
-  std::array<double, 4> status_factor{1.0, 0.6, 0.0, 0.0};
+  /// Speed factor just below stop_c (linear from 1 at warn_c). 1 by default: the knee's heat is
+  /// the person's push, and a base held slower than the person walks is pushed harder, so a
+  /// warm knee is answered by a lighter push (the estimator's gain) and the request to lean
+  /// less, not by slowing; lower it to slow the base as well.
+  double min_factor = 1.0;
+  /// Speed factor per ALMemory temperature status 0..3; 0 means thermal_stop (status 2, Pepper's
+  /// "body safe resting", is the real limit).
+  std::array<double, 4> status_factor{1.0, 1.0, 0.0, 0.0};
 };
 
 /// The safety layer's own settings (the controller's configuration tree holds these).
@@ -52,7 +57,11 @@ struct SafetySettings {
       JointRange{-0.514872, 0.514872}, JointRange{-1.03847, 1.03847}, JointRange{-0.514872, 0.514872},
       JointRange{-2.08567, 2.08567}, JointRange{-0.706858, 0.637045}};
   double angle_margin_rad = 0.05;    ///< encoder overshoot allowed beyond the URDF limits
-  double max_current_a = 10.0;       ///< |current| above this is invalid
+  /// |current| above this is invalid. A motor held at its torque limit is a strong push, not a
+  /// broken sensor: the knee saturates at 27.7 N m / (0.02 N m/A x 108.33) = 12.8 A (URDF effort
+  /// and gear ratio, docs/pepper-platform.md 5), so the bound lies above every leg joint's
+  /// saturation current with room for the shunt's noise.
+  double max_current_a = 16.0;
   JointRange temperature_c{-20.0, 150.0};  ///< plausible motor temperatures
   /// A joint whose sensed angle and current both repeat bit for bit for this long is frozen
   /// (a shunt current always has noise). Only the joints in frozen_watch are watched: the
