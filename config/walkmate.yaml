@@ -9,8 +9,8 @@
 # user. (assisted | non_assisted | follow)
 mode: assisted
 
-# Compliance law (method.md eq. 4): f(d) = A + (K - A) / (C + e^(-B (d - M)))^(1/v). With lower 0,
-# upper 1, c 1, v 1 and midpoint_m 1 it is the study's R_c(d) = 1/(1+e^(-B(d-1))).
+# Compliance law (docs/method.md eq. 4): f(d) = A + (K - A) / (C + e^(-B (d - M)))^(1/v). With lower
+# 0, upper 1, c 1, v 1 and midpoint_m 1 it is the study's R_c(d) = 1/(1+e^(-B(d-1))).
 compliance:
   # A: compliance far inside obstacles (lower asymptote).
   lower: 0
@@ -28,7 +28,6 @@ compliance:
 
 # Motion limits of the base; every part of the controller keeps to these.
 limits:
-
   # Planar speed: the clinical trial's 0.35 m/s (Pepper's API caps it at 0.55). (m/s, in (0, 0.83])
   max_speed: 0.35
   # Planar acceleration: the trial's 0.3 m/s^2. (m/s^2, in (0, 3])
@@ -40,7 +39,6 @@ limits:
 
 # The control loop.
 control:
-
   # The control cycle (Pepper's motion loop: 50 Hz). (Hz, in [1, 1000])
   rate_hz: 50
   # No motion toward an obstacle closer than this (ALMotion's tangential security distance). (m, in
@@ -78,7 +76,6 @@ footprint:
 
 # The live clearance window (prior map plus laser, sonar and bumper hits).
 clearance:
-
   # Side of the live window, centred on the robot. (m, in [1, 40])
   size_m: 6
   # Cell size of the live window. (m, in [0.01, 0.5])
@@ -109,7 +106,6 @@ intent:
   # How current becomes torque per joint, and the friction subtracted (eq. 1).
   joints:
     KneePitch:
-
       # N: the URDF transmission. (in (0, 1000])
       gear_ratio: 108.33
       # k_t (our assumption). (N m/A, in (0, 1])
@@ -247,7 +243,7 @@ intent:
     noise_multiplier: 4
   # The therapist's head-touch gestures.
   supervision:
-    # The therapist enables motion first (method.md section 3).
+    # The therapist enables motion first (docs/method.md section 3).
     start_locked: true
     # Head front + rear held together this long toggles the lock. (s, in [0.3, 10])
     lock_hold: 1
@@ -257,15 +253,15 @@ intent:
     tap_max: 0.4
     # Three taps within this reset the bumper latch. (s, in (0, 5])
     triple_tap_window: 1.5
-  # The knee's heat and load watch.
+  # What the estimator reports of the legs' heat and the knee's load (not a guard).
   thermal:
-    # Warn and start lowering the speed factor. (deg C, in [30, 120])
+    # Report "warm" and ask for less load (a report: the guard that slows and stops is
+    # safety.thermal). (deg C, in [30, 120])
     warn_temperature: 58
-    # The speed factor is at its minimum. (deg C, in [30, 130])
+    # The temperature trend is predicted against this (below Pepper's status 2). (deg C, in [30,
+    # 130])
     limit_temperature: 66
-    # The speed factor at limit_temperature. (in [0, 1])
-    min_speed_factor: 0.4
-    # Warn early when the trend reaches the limit this soon. (s, in [0, 3600])
+    # Report early when the trend reaches limit_temperature this soon. (s, in [0, 3600])
     prediction_horizon: 120
     # Smoothing of the temperature trend. (s, in [0.1, 600])
     trend_time_constant: 10
@@ -285,7 +281,6 @@ intent:
 
 # The blend of the push and the corridor (R_c(d) weighted, hard limits and clearance rules).
 blend:
-
   # w_s: weight of |u - u_prev|^2 (damps jerk). (in [0, 100])
   smoothing_weight: 0.2
   # omega is weighted as omega * radius (a turn costs like the rim's speed). (m, in [0.001, 2])
@@ -316,7 +311,6 @@ blend:
 safety:
   # Freshness of every source (about three missed updates at Pepper's rates).
   timeouts:
-
     # Odometry older than this (or never received, or stamped in the future) is stale: the robot
     # stops. (s, in [0.001, 10])
     odometry_s: 0.1
@@ -336,7 +330,7 @@ safety:
   max_plausible_speed: 1.5
   # An odometry yaw rate above this is invalid. (rad/s, in [0.1, 20])
   max_plausible_omega: 4
-  # Joint angle ranges: Pepper's URDF limits (pepper-platform.md section 5).
+  # Joint angle ranges: Pepper's URDF limits (docs/pepper-platform.md section 5).
   joint_angles:
     KneePitch:
       # (rad, in [-7, 7])
@@ -397,7 +391,6 @@ safety:
 
 # The corridor planner (grid routes, then OMPL's RRTConnect).
 planning:
-
   # In the ambiguous band check the footprint exactly (false: boundary samples on the field).
   exact_footprint: true
   # Clearance every returned path keeps. (m, > 0)
@@ -463,7 +456,6 @@ planning:
 follow:
   # Leg detection on the horizontal lasers.
   detector:
-
     # Consecutive points further apart than this start a new segment. (m, in [0.02, 1])
     jump_distance_m: 0.18
     # A leg's width across the line of sight ... (m, in [0, 0.5])
@@ -551,8 +543,17 @@ follow:
   min_lateral_m: 0.55
   # A place is usable when the map is this free round it. (m, in [0, 2])
   place_clearance_m: 0.35
-  # Never closer to the person (footprint to centre). (m, in [0.1, 3])
+  # Never closer to the followed person or anyone else (footprint to centre). (m, in [0.1, 3])
   proxemic_min_m: 0.5
+  # The proxemic guard keeps every tracked person this much further (the tracker's error). (m, in
+  # [0, 1])
+  proxemic_margin_m: 0.1
+  # The proxemic guard avoids meetings within this time, each person keeping their pace. (s, in
+  # [0.1, 10])
+  proxemic_horizon_s: 3
+  # The proxemic guard gives way to a passer-by walking at the robot at least this fast. (m/s, in
+  # [0, 3])
+  passer_by_yield_speed_mps: 0.3
   # The follow band (footprint to the person's centre) ... (m, in [0.1, 5])
   band_min_m: 0.7
   # ... up to this. (m, in [0.1, 10])

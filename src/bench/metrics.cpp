@@ -74,6 +74,7 @@ RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim:
     }
     if (follow) {
       fm.min_distance_m = std::min(fm.min_distance_m, r.person_distance);
+      fm.min_passer_by_distance_m = std::min(fm.min_passer_by_distance_m, r.passer_by_distance);
       follow_sum += r.person_distance;
       if (r.person_distance >= config.follow_band_min_m && r.person_distance <= config.follow_band_max_m) ++in_band;
     }

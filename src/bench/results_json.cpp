@@ -45,6 +45,7 @@ json row_json(const ScenarioResult& r) {
     if (m.follow) {
       j["follow"] = {{"min_distance_m", num(m.follow->min_distance_m)},
                      {"mean_distance_m", num(m.follow->mean_distance_m)},
+                     {"min_passer_by_distance_m", num(m.follow->min_passer_by_distance_m)},
                      {"in_band_fraction", num(m.follow->in_band_fraction)},
                      {"band_m", {num(m.follow->band_min_m), num(m.follow->band_max_m)}}};
       const TrackingMetrics& t = m.follow->tracking;

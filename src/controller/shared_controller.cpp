@@ -208,6 +208,13 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
       n_base = rotate(c.direction, -map_T_base.yaw);
     }
   }
+  // Follow mode's proxemic guard gives way to people but must not run into the building: toward
+  // the nearest obstacle no faster than the base can brake for before the stop distance.
+  KeepOff wall;
+  if (d < 1e9) {
+    const double room = std::max(0.0, d - m.config.planner.control.stop_distance_m);
+    wall = KeepOff{n_base, std::sqrt(2.0 * m.config.planner.limits.max_accel * room)};
+  }
   if (pose_ok && m.config.mode == ControlMode::follow) {
     nearer_tracked_passer_by(m.follower, m.config.follower, in.now, map_T_base, d, n_base);
   }
@@ -303,6 +310,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   det.speed_factor = speed_factor;
   Twist2 proposed;
   Status status = mode_status;
+  Status proxemic_status = Status::ok;  // follow mode: the proxemic guard's account
   if (verdict.stop) {
     status = safety_status;
   } else if (!wants_motion) {
@@ -327,6 +335,15 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     det.blend_status = bs;
     proposed = bo.command;
     out.active_constraint = bo.active_constraint;
+    // People do not give way to the robot: it moves out of the way of everyone it tracks (see
+    // ProxemicGuard), before the approach limit checks the way it takes (backing off included).
+    if (follow && pose_ok) {
+      const ProxemicVerdict pv = m.follower.guard_people(in.now, map_T_base, m.safety.last_command(), wall, proposed);
+      if (pv != ProxemicVerdict::clear) {
+        out.active_constraint = ActiveConstraint::proxemics;
+        proxemic_status = pv == ProxemicVerdict::cornered ? Status::person_too_close : Status::giving_way;
+      }
+    }
     if (follow && pose_ok &&
         approach_limited(proposed, m.config.follower.approach_time_s, m.clearance, m.config.planner.control.stop_distance_m,
                          m.config.planner.limits.max_accel, map_T_base)) {
@@ -335,6 +352,9 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     out.fallback = bo.fallback;
     out.solver_evaluations = bo.evaluations;
     if (!is_ok(bs) || bs == Status::limited) status = bs;
+    if (proxemic_status == Status::person_too_close || (proxemic_status == Status::giving_way && is_ok(status))) {
+      status = proxemic_status;
+    }
   }
   if (status == Status::ok && is_ok(safety_status) && safety_status != Status::ok) status = safety_status;
 

@@ -87,7 +87,13 @@ void fields(V& v, FollowConfig& c) {
   v.number("min_lateral_m", c.min_lateral_m, in(0.3, 3.0), "m", "Beside a wall the side offset narrows to this.");
   v.rule(c.min_lateral_m <= c.lateral_m, "min_lateral_m", c.min_lateral_m, "must be <= lateral_m");
   v.number("place_clearance_m", c.place_clearance_m, in(0.0, 2.0), "m", "A place is usable when the map is this free round it.");
-  v.number("proxemic_min_m", c.proxemic_min_m, in(0.1, 3.0), "m", "Never closer to the person (footprint to centre).");
+  v.number("proxemic_min_m", c.proxemic_min_m, in(0.1, 3.0), "m", "Never closer to the followed person or anyone else (footprint to centre).");
+  v.number("proxemic_margin_m", c.proxemic_margin_m, in(0.0, 1.0), "m",
+           "The proxemic guard keeps every tracked person this much further (the tracker's error).");
+  v.number("proxemic_horizon_s", c.proxemic_horizon_s, in(0.1, 10.0), "s",
+           "The proxemic guard avoids meetings within this time, each person keeping their pace.");
+  v.number("passer_by_yield_speed_mps", c.passer_by_yield_speed_mps, in(0.0, 3.0), "m/s",
+           "The proxemic guard gives way to a passer-by walking at the robot at least this fast.");
   v.number("band_min_m", c.band_min_m, in(0.1, 5.0), "m", "The follow band (footprint to the person's centre) ...");
   v.rule(c.band_min_m >= c.proxemic_min_m, "band_min_m", c.band_min_m, "must be >= proxemic_min_m");
   v.number("band_max_m", c.band_max_m, in(0.1, 10.0), "m", "... up to this.");

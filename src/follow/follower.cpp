@@ -18,6 +18,8 @@ void Follower::configure(const SensorLayout& layout, const FollowerConfig& confi
   tracker_.configure(config.tracker);
   target_.configure(config.target);
   law_.configure(config.follow, limits);
+  guard_.configure(ProxemicGuardSettings{config.follow.proxemic_min_m, config.follow.proxemic_margin_m,
+                                         config.follow.proxemic_horizon_s, limits.max_speed});
   config_ = config;
   laser_count_ = static_cast<int>(layout.lasers.size());
   used_stamp_.fill(-1e300);
@@ -92,6 +94,33 @@ void Follower::use_external(double now, const Stamped<PersonObservation>& person
     const int id = tracker_.add_confirmed(person.stamp, z);
     if (id != 0) target_.rebind(id);
   }
+}
+
+ProxemicVerdict Follower::guard_people(double now, const Pose2& map_T_base, const Twist2& now_velocity, const KeepOff& wall,
+                                       Twist2& command) const noexcept {
+  if (!configured_ || !is_finite(map_T_base) || !is_finite(command) || !is_finite(now_velocity)) return ProxemicVerdict::clear;
+  std::array<GuardedPerson, ProxemicGuard::kMaxPeople> people{};
+  int n = 0;
+  const Vec2 base = map_T_base.position();
+  for (int i = 0; i < tracker_.count() && n < ProxemicGuard::kMaxPeople; ++i) {
+    const PersonTrack& t = tracker_.track(i);
+    if (!t.confirmed() || now - t.last_update_s > config_.passer_by_coast_s) continue;
+    const Vec2 q = t.position_at(now);
+    const double reach = norm(q - base) - law_.footprint_distance(map_T_base, q);
+    // The followed person is kept at the band's inner edge; passers-by at the proxemic minimum,
+    // and only those who walk at the robot briskly (see FollowConfig::passer_by_yield_speed_mps).
+    const FollowConfig& f = config_.follow;
+    people[static_cast<std::size_t>(n++)] = t.id == target_.track_id()
+                                                ? GuardedPerson{q, t.velocity, reach, f.band_min_m, 0.0}
+                                                : GuardedPerson{q, t.velocity, reach, f.proxemic_min_m, f.passer_by_yield_speed_mps};
+  }
+  Vec2 guarded;
+  const ProxemicVerdict v = guard_.guard(base, map_T_base.rotate_vector(now_velocity.linear()),
+                                         map_T_base.rotate_vector(command.linear()), people.data(), n,
+                                         KeepOff{map_T_base.rotate_vector(wall.toward), wall.allowed_mps}, guarded);
+  const Vec2 vb = rotate(guarded, -map_T_base.yaw);
+  command = Twist2{vb.x, vb.y, command.omega};
+  return v;
 }
 
 Status Follower::step(double now, const Pose2& map_T_base, const SensorFrame& sensors, const Stamped<PersonObservation>& person,

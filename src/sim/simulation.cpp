@@ -1,5 +1,6 @@
 #include "walkmate/sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -187,6 +188,12 @@ RunLog Simulation::run(Controller& controller) const {
     r.nearest = truth.kind;
     r.contact = contact_now;
     if (follow) r.person_distance = point_polygon_distance(footprint_map, ps.position);
+    for (const Vec2& q : world.moving_positions()) {
+      r.passer_by_distance = std::min(r.passer_by_distance, point_polygon_distance(footprint_map, q));
+    }
+    for (const World::Disc& c : world.crowd_now()) {
+      r.passer_by_distance = std::min(r.passer_by_distance, point_polygon_distance(footprint_map, c.centre));
+    }
     r.person_estimate = out.followed_person;
     // The controller's own account when it gives one: the blend row plans inline (simulation
     // only), and that planning is the worker thread's job on the robot, not the step's.

@@ -35,6 +35,8 @@ struct FollowMetrics {
   double mean_distance_m = 0.0;
   double in_band_fraction = 0.0;
   double band_min_m = 0.0, band_max_m = 0.0;  ///< extension: the band used
+  /// Extension: footprint to the nearest passer-by's centre over the run (m; 1e9: nobody).
+  double min_passer_by_distance_m = 1e9;
   TrackingMetrics tracking;                   ///< extension
 };
 

@@ -17,6 +17,7 @@ enum class Status : std::int16_t {
   waiting_for_person = 4, ///< Follow mode: the person stopped or is out of reach; the robot waits.
   searching_person = 5,   ///< Follow mode: the track is lost; slowing down and turning to look.
   limited = 6,            ///< A command was computed but the thermal or speed guard reduced it.
+  giving_way = 7,         ///< Follow mode: a person comes near; the robot moves out of their way.
 
   // --- input (-1xx): stale, missing or invalid data from a source ----------------------------
   input_stale_odometry = -101,  ///< No fresh base pose/odometry within its timeout.
@@ -38,6 +39,7 @@ enum class Status : std::int16_t {
   thermal_stop = -203,          ///< A leg joint reached its temperature limit: motion forbidden.
   collision_predicted = -204,   ///< Every admissible command leads into contact: stopping.
   way_blocked = -205,           ///< Something the map does not hold stands in the stop zone ahead: stopped until it clears.
+  person_too_close = -206,      ///< Follow mode: a person is closer than the proxemic minimum and no way out keeps everyone off.
 
   // --- perception (-3xx) -----------------------------------------------------------------------
   perception_no_map = -301,     ///< Neither a prior map nor any sensor data is available.

@@ -60,6 +60,20 @@ struct FollowConfig {
   /// rule as a hard constraint too, so that its slide along an obstacle cannot carry the base
   /// toward the person either.
   double proxemic_min_m = 0.5;
+  /// The proxemic guard (ProxemicGuard) keeps every tracked person, the followed one included,
+  /// proxemic_min_m plus this margin from the footprint (m): the margin covers the tracker's
+  /// error on a person's centre (0.05-0.1 m mean, up to 0.17 m at the 95th percentile).
+  double proxemic_margin_m = 0.1;
+  /// ... over this horizon (s), each person assumed to keep their pace: a meeting further ahead
+  /// is not yet avoided. The base changes its velocity at only 0.3 m/s^2, so the guard must
+  /// start giving way well before the meeting; Pepper's lasers confirm a person at about 2.5 m,
+  /// which a longer horizon cannot bring forward.
+  double proxemic_horizon_s = 3.0;
+  /// The guard gives way to a passer-by only while they walk at the robot at least this fast
+  /// (m/s): slower ones (a crowd milling round the robot) are obstacles the blend keeps its
+  /// stop distance from, and yielding to each of them walked the robot away from the person it
+  /// follows (3 of the default suite's 6 crowd walks lost the person).
+  double passer_by_yield_speed_mps = 0.3;
   /// Proportional gain of the pull toward the place (1/s).
   double position_gain = 0.8;
   /// Yaw gain (1/s).

@@ -13,6 +13,7 @@
 #include "walkmate/follow/followed_person.hpp"
 #include "walkmate/follow/leg_detector.hpp"
 #include "walkmate/follow/person_tracker.hpp"
+#include "walkmate/follow/proxemic_guard.hpp"
 
 namespace walkmate {
 
@@ -94,6 +95,14 @@ class Follower {
   void look_behind(const Pose2& map_T_base) noexcept;
   bool looking_behind() const noexcept { return looking_behind_; }
 
+  /// The proxemic guard (ProxemicGuard) on a base-frame command: every confirmed track updated
+  /// within passer_by_coast_s, the followed person's included, is kept proxemic_min_m (plus the
+  /// margin) from the footprint. now_velocity: the base's present twist (base frame); wall: the
+  /// nearest obstacle's hard limit (base frame), which giving way must not break. The command's
+  /// linear part is replaced by the guarded one; its turn is kept.
+  ProxemicVerdict guard_people(double now, const Pose2& map_T_base, const Twist2& now_velocity, const KeepOff& wall,
+                               Twist2& command) const noexcept;
+
   /// The follow law's proxemic rule (FollowTarget::proxemics) applied to a base-frame twist:
   /// its linear part loses any component toward the followed person that comes too close.
   Twist2 keep_off_person(const Pose2& map_T_base, const Twist2& u) const noexcept {
@@ -130,6 +139,7 @@ class Follower {
   PersonTracker tracker_;
   FollowedPerson target_;
   FollowTarget law_;
+  ProxemicGuard guard_;
   PersonCandidates candidates_;
   std::shared_ptr<const DistanceField> prior_;
   int dropped_mapped_ = 0;

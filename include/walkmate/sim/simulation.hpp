@@ -59,6 +59,9 @@ struct StepRecord {
   TruthKind nearest = TruthKind::none;
   bool contact = false;         ///< the footprint touches something this cycle
   double person_distance = 0.0; ///< follow: footprint to the person's body (m)
+  /// Footprint to the nearest other person's centre (m): the moving discs (the format's
+  /// pedestrians) and the scenario crowd; 1e9 when there is nobody.
+  double passer_by_distance = 1e9;
   FollowedPersonOutput person_estimate;  ///< follow: the controller's estimate of the person
   double step_us = 0.0;         ///< wall-clock time of controller.step()
   double knee_temperature = 0.0;
