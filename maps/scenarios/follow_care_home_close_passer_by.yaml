@@ -1,8 +1,8 @@
-# Follow mode, a passer-by who walks straight at the robot (issue 22, class 4): in the care
-# home's hall (x -15.6 .. -3, y 12.7 .. 16.2) the crutch user walks 9 m east along y = 13.6
-# with the robot ahead on their left (about y = 14.6); a pedestrian comes the other way at
-# 1 m/s along y = 14.5, through the robot's place and 0.9 m from the person's line, and never
-# gives way. The robot must get out of the way (toward the free wall side) and keep 0.5 m from
+# Follow mode, a passer-by who passes close (issue 22, class 4): in the care home's hall
+# (x -15.6 .. -3, y 12.7 .. 16.2) the crutch user walks 9 m east along y = 13.6 with the robot
+# ahead on their left (about y = 14.6); a pedestrian comes the other way at 1 m/s along
+# y = 15.2, about 0.35 m from the footprint to their centre if the robot held its place, and
+# never gives way. The robot must make room without crowding the person it follows: 0.5 m from
 # the footprint to both people's centres.
 version: 1
 name: follow_care_home_close_passer_by
