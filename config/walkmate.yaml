@@ -225,9 +225,6 @@ intent:
     velocity_cutoff_hz: 5
     # Smoothing of sign(velocity) in tau_f. (rad/s, in (0, 10])
     friction_velocity: 0.02
-    # The weight's moment grows with the tilt up to this; beyond it a joint is driven past what its
-    # motor holds (a push at the torque limit), not tilted by its weight. (rad, in (0, 0.5])
-    gravity_tilt_max: 0.06
   # Online personalisation of threshold, noise floor and gain (finding 7).
   adaptation:
     # A person whose typical push is this keeps the profile's gain. (N, in [2, 100])
@@ -366,9 +363,8 @@ safety:
       upper: 0.637045
   # Encoder overshoot allowed beyond the URDF limits. (rad, in [0, 1])
   angle_margin_rad: 0.05
-  # A joint current above this is invalid: above every leg motor's current at its torque limit (the
-  # knee: 12.8 A), which a strong push reaches. (A, in [0.1, 100])
-  max_current_a: 16
+  # A joint current above this is invalid. (A, in [0.1, 100])
+  max_current_a: 10
   # Plausible motor temperatures.
   temperature_c:
     # (deg C, in [-100, 300])
@@ -391,9 +387,9 @@ safety:
     # The stop holds until every guarded joint is below stop_c - this. (deg C, in [0, 200])
     hysteresis_c: 3
     # Speed factor just below stop_c (linear from 1 at warn_c). (in [0, 1])
-    min_factor: 1
+    min_factor: 0.3
     # Speed factor per ALMemory temperature status 0..3; 0 means thermal_stop. (each in [0, 1])
-    status_factor: [1, 1, 0, 0]
+    status_factor: [1, 0.6, 0, 0]
   # The stop decelerates over at most this per step. (s, in [0.001, 1])
   max_dt_s: 0.1
 

@@ -18,6 +18,7 @@ constexpr StatusText kTexts[] = {
     {Status::waiting_for_person, "waiting_for_person", "follow mode: waiting for the person"},
     {Status::searching_person, "searching_person", "follow mode: the person is lost; slowing down and looking"},
     {Status::limited, "limited", "moving, with speed reduced by a guard (thermal or speed)"},
+    {Status::giving_way, "giving_way", "follow mode: a person comes near; moving out of their way"},
     {Status::input_stale_odometry, "input_stale_odometry", "no fresh odometry: stopping"},
     {Status::input_stale_laser, "input_stale_laser", "no fresh laser data: stopping"},
     {Status::input_stale_sonar, "input_stale_sonar", "no fresh sonar data: stopping"},
@@ -36,6 +37,8 @@ constexpr StatusText kTexts[] = {
     {Status::blind_way_blocked, "blind_way_blocked",
      "the robot's back leads and its back sonar hears something close behind: stopped short of it; turn the robot "
      "so it can see, or clear the way"},
+    {Status::person_too_close, "person_too_close",
+     "follow mode: people are too close on every side; moving as far out of their way as possible"},
     {Status::thermal_stop, "thermal_stop", "a leg joint is too hot: motion forbidden until it cools"},
     {Status::collision_predicted, "collision_predicted", "every admissible command leads into contact: stopping"},
     {Status::perception_no_map, "perception_no_map", "no map and no sensor data: stopping"},
