@@ -225,6 +225,9 @@ intent:
     velocity_cutoff_hz: 5
     # Smoothing of sign(velocity) in tau_f. (rad/s, in (0, 10])
     friction_velocity: 0.02
+    # The weight's moment grows with the tilt up to this; beyond it a joint is driven past what its
+    # motor holds (a push at the torque limit), not tilted by its weight. (rad, in (0, 0.5])
+    gravity_tilt_max: 0.06
   # Online personalisation of threshold, noise floor and gain (finding 7).
   adaptation:
     # A person whose typical push is this keeps the profile's gain. (N, in [2, 100])
@@ -363,8 +366,9 @@ safety:
       upper: 0.637045
   # Encoder overshoot allowed beyond the URDF limits. (rad, in [0, 1])
   angle_margin_rad: 0.05
-  # A joint current above this is invalid. (A, in [0.1, 100])
-  max_current_a: 10
+  # A joint current above this is invalid: above every leg motor's current at its torque limit (the
+  # knee: 12.8 A), which a strong push reaches. (A, in [0.1, 100])
+  max_current_a: 16
   # Plausible motor temperatures.
   temperature_c:
     # (deg C, in [-100, 300])
@@ -387,9 +391,9 @@ safety:
     # The stop holds until every guarded joint is below stop_c - this. (deg C, in [0, 200])
     hysteresis_c: 3
     # Speed factor just below stop_c (linear from 1 at warn_c). (in [0, 1])
-    min_factor: 0.3
+    min_factor: 1
     # Speed factor per ALMemory temperature status 0..3; 0 means thermal_stop. (each in [0, 1])
-    status_factor: [1, 0.6, 0, 0]
+    status_factor: [1, 1, 0, 0]
   # The stop decelerates over at most this per step. (s, in [0.001, 1])
   max_dt_s: 0.1
 
@@ -547,8 +551,17 @@ follow:
   min_lateral_m: 0.55
   # A place is usable when the map is this free round it. (m, in [0, 2])
   place_clearance_m: 0.35
-  # Never closer to the person (footprint to centre). (m, in [0.1, 3])
+  # Never closer to the followed person or anyone else (footprint to centre). (m, in [0.1, 3])
   proxemic_min_m: 0.5
+  # The proxemic guard keeps every tracked person this much further (the tracker's error). (m, in
+  # [0, 1])
+  proxemic_margin_m: 0.1
+  # The proxemic guard avoids meetings within this time, each person keeping their pace. (s, in
+  # [0.1, 10])
+  proxemic_horizon_s: 3
+  # The proxemic guard gives way to a passer-by walking at the robot at least this fast. (m/s, in
+  # [0, 3])
+  passer_by_yield_speed_mps: 0.3
   # The follow band (footprint to the person's centre) ... (m, in [0.1, 5])
   band_min_m: 0.7
   # ... up to this. (m, in [0.1, 10])
