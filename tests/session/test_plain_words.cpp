@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scratch_files.hpp"
 #include "sequence.hpp"
 #include "session/strings.hpp"
 #include "svg_words.hpp"
@@ -21,23 +22,12 @@
 using namespace walkmate;
 using namespace walkmate::session;
 using walkmate::session::test::svg_words;
+using walkmate::session::test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const char* name) {
-  const fs::path d = fs::temp_directory_path() / ("walkmate_session_words_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const char* name) { return test::scratch("walkmate_session_words", name); }
 
 // The PNG's width and height from its IHDR chunk (0, 0 when it is not a PNG).
 std::pair<unsigned, unsigned> png_size(const std::string& png) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scratch_files.hpp"
 #include "sequence.hpp"
 #include "svg_words.hpp"
 #include "walkmate/session/session_report.hpp"
@@ -19,23 +20,12 @@ using walkmate::session::test::Cycle;
 using walkmate::session::test::Sequence;
 using walkmate::session::test::still;
 using walkmate::session::test::walking;
+using walkmate::session::test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const char* name) {
-  const fs::path d = fs::temp_directory_path() / ("walkmate_session_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const char* name) { return test::scratch("walkmate_session", name); }
 
 // A short session with a push, a takeover and a stop.
 void sample(SessionRecorder& rec, const OccupancyGrid* map = nullptr) {
