@@ -38,9 +38,7 @@ struct FollowConfig {
   /// The place relative to the person's walking direction (m, person's centre to base origin):
   /// 0.95 ahead, 1.0 to the free side. The footprint is then about 1.14 m from the person's
   /// centre, at the band's middle (1.1 m). With 0.7 ahead (0.95 m) a person walking up to a
-  /// robot held back by a wall or a passer-by left the band within a second. With walk_speed
-  /// below, over 210 follow runs on seeds not used to choose it (11-40), success rose from 79 %
-  /// to 86 % and collision episodes fell from 12 to 7 (93 % on the 140 it was chosen on). The
+  /// robot held back by a wall or a passer-by left the band within a second. The
   /// person is seen to the robot's side (Pepper's side laser wedge is 70.7-130.7 deg, and the
   /// robot turns to bring them to its centre), and the robot is off the person's path.
   double ahead_m = 0.95;

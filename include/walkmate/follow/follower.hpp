@@ -43,19 +43,14 @@ struct FollowerConfig {
   /// robot toward an obstacle). With M = 1 m the base could not move toward anything within
   /// about 0.6 m; beside clutter, with the person on its other side, it stood while the person
   /// walked up to it. The follow law chooses a place 0.35 m clear of the map and the blend's
-  /// clearance rule still holds. Against 1 m, on seeds 11-40 (where 0.5, 0.6 and 0.7 were
-  /// compared): success 181 -> 195 of 210 runs, collision episodes 7 -> 2; on seeds 41-70, used
-  /// for no choice: 183 -> 184 of 210, collision episodes 9 -> 5, mean in band 0.916 -> 0.933.
+  /// clearance rule still holds.
   double compliance_midpoint_m = 0.6;
   /// The controller's part too, the approach limit (s; 0: off): along the command's direction
   /// the footprint must have free travel for stop_distance + v T + v^2 / (2 max_accel) in the
   /// local clearance map, else the command is scaled down to the speed that lane allows (its
   /// direction kept). After Nav2's collision monitor "approach" model. The blend weighs only the
   /// nearest obstacle; among clutter and passers-by it drove at walking pace toward the second
-  /// nearest, and the contacts came from that. Over the 7 follow scenarios, 210 runs each (with
-  /// the steady track and the proxemic plane): seeds 41-70, 191 -> 207 successes and 3 -> 1
-  /// collision episodes; seeds 11-40, 194 -> 204 and 2 -> 2 (T = 1.5 s there: 200 and 4);
-  /// seeds 71-100, on which nothing was chosen: 197 successes, 2 collision episodes.
+  /// nearest, and the contacts came from that.
   double approach_time_s = 1.0;
   /// Inside the stop distance the blend lets the base move only at least this far (rad) off the
   /// nearest obstacle's tangent, away from it (BlendConfig::stop_leave_angle_rad): no sliding

@@ -24,9 +24,8 @@ struct PersonTrackerConfig {
   /// The same for the one track set_steady_track() names: the followed crutch user, who walks
   /// slowly and changes pace gently. A lower value keeps that track's velocity when a passer-by
   /// crossing between it and the robot hides half of it and pulls its measurements aside: with
-  /// 1.0 the track turned round with the passer-by and the robot followed a stranger. Over 210
-  /// follow runs (seeds 41-70): 188 -> 191 successes, closest approach to the person 0.27 ->
-  /// 0.52 m; 0.3 for every track instead made passers-by's tracks lag (6 hotel contacts in 30).
+  /// 1.0 the track turned round with the passer-by and the robot followed a stranger. Only this
+  /// track: a low value for every track makes passers-by's tracks lag behind them.
   double steady_accel_std_mps2 = 0.5;
   /// Measurement noise per candidate kind (m, per axis). A single leg is the body's centre only
   /// to within a stride's half-width; a pair or a blob pins it better.
