@@ -34,7 +34,7 @@ struct ReportRow {
   double sim_speed = 0.0;  ///< simulated / wall-clock time, when results.json has it
   double in_band_fraction = 0.0;  ///< follow mode
   double band_min_m = 0.0, band_max_m = 0.0;  ///< follow mode: the band (0: not given)
-  std::string picture;     ///< <stem>.svg, relative to the report's folder; empty: none
+  std::string picture;     ///< `<stem>.svg`, relative to the report's folder; empty: none
 
   bool ran() const { return error.empty(); }
   /// Did not succeed, collided, missed its expect or could not run.

@@ -108,7 +108,7 @@ ShardInfo shard_info(const std::vector<std::string>& files, const std::vector<st
                      const RunOptions& options);
 
 /// results.json as the spec lists (plus extensions), always valid UTF-8 (bytes that are not are
-/// written as the text \xNN) and with a "shard" object when shard is given. Written atomically
+/// written as the text `\xNN`) and with a "shard" object when shard is given. Written atomically
 /// (a crash leaves the old file or the new one); throws InputError on I/O failure.
 void write_results_json(const std::string& path, const std::vector<ScenarioResult>& rows,
                         const std::optional<ShardInfo>& shard = std::nullopt);

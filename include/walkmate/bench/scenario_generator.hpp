@@ -41,7 +41,7 @@ struct GeneratorOptions {
 };
 
 struct GeneratedScenario {
-  std::string file;  ///< out_dir/<map stem>_<NNNN>_<kind>[_non_assisted].yaml
+  std::string file;  ///< `out_dir/<map stem>_<NNNN>_<kind>[_non_assisted].yaml`
   std::string kind;
   bool twin = false;  ///< the non_assisted twin of the scenario before it
   std::string yaml;

@@ -69,7 +69,7 @@ struct SessionConfig {
 
   // --- the words -------------------------------------------------------------------------------
   /// The summary's language (ISO 639-1). "en" by default; a language needs a strings table
-  /// (src/session/strings_<code>.cpp).
+  /// (`src/session/strings_<code>.cpp`).
   std::string language = "en";
 
   /// Empty string when valid, else "session.<key> = <value>: <rule>".
