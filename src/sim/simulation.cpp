@@ -76,6 +76,7 @@ RunLog Simulation::run(Controller& controller) const {
 
   Polygon footprint_map, candidate_map;
   transform_polygon(config_.footprint, base.true_pose(), footprint_map);
+  world.keep_crowd_off_start(footprint_map, config_.crowd_keep_away_m);
   TruthDistance truth = world.distance(footprint_map, follow);
   bool in_contact = false;
   std::optional<Vec2> contact_base;

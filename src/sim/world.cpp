@@ -80,6 +80,18 @@ void World::set_crowd(std::vector<ReplayedTrack> tracks, double radius) {
   }
 }
 
+void World::keep_crowd_off_start(const Polygon& footprint_map, double keep_away) noexcept {
+  const double reach = crowd_radius_ + keep_away;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < crowd_.size(); ++i) {
+    if (crowd_in_[i] && point_polygon_distance(footprint_map, crowd_pos_[i]) < reach) crowd_in_[i] = 0;
+  }
+  for (std::size_t i = 0; i < crowd_.size(); ++i) {
+    if (crowd_in_[i]) crowd_now_[kept++] = {crowd_pos_[i], crowd_radius_};
+  }
+  crowd_now_.resize(kept);
+}
+
 void World::step_crowd(double dt, const Polygon& footprint_map, double keep_away) noexcept {
   // Each member heads for where its recording is now, a little faster than recorded so it
   // catches up after a detour. A step that would come within reach of the robot slides along

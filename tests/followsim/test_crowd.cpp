@@ -138,6 +138,29 @@ TEST(CrowdWorld, WalksRoundAStandingRobotAndIsNeverPushed) {
 }
 
 
+TEST(CrowdWorld, AMemberRecordedOnTheRobotsStartIsNotThereAtTimeZero) {
+  // Placed into a building, a recorded scene can put someone where the robot starts (12 of the
+  // 20 follow-walk collisions of a 2,081-run campaign came at t = 0). They enter once the
+  // robot has moved out of their way, as a member whose recording starts there does.
+  sim::World w(open_floor(), {});
+  w.set_crowd({straight_walk(0.0, 12.0), straight_walk(0.0, 12.0)}, 0.25);
+  ASSERT_EQ(w.crowd_now().size(), 2u);
+  const sim::Polygon far = square({5.0, 3.0}, 0.25);
+  w.keep_crowd_off_start(far, 0.3);
+  EXPECT_EQ(w.crowd_now().size(), 2u) << "members away from the robot stay";
+  sim::World v(open_floor(), {});
+  v.set_crowd({straight_walk(0.0, 12.0)}, 0.25);
+  const sim::Polygon on_start = square({-3.0, 0.1}, 0.25);
+  v.keep_crowd_off_start(on_start, 0.3);
+  EXPECT_TRUE(v.crowd_now().empty());
+  for (int k = 0; k < 50; ++k) v.step_crowd(0.02, on_start, 0.3);
+  EXPECT_TRUE(v.crowd_now().empty()) << "still blocked by the robot";
+  const sim::Polygon moved_away = square({-3.0, 2.0}, 0.25);
+  v.step_crowd(0.02, moved_away, 0.3);
+  ASSERT_EQ(v.crowd_now().size(), 1u);
+  EXPECT_GE(sim::point_polygon_distance(moved_away, v.crowd_now()[0].centre), 0.25 + 0.3);
+}
+
 TEST(CrowdWorld, EntersTheSceneOnlyWhereTheRobotIsNotInTheWay) {
   // A recording that starts (t = 2 s) where the robot stands: the member does not appear on
   // the robot's shell. It waits, unseen, and enters once the robot has moved out of reach.

@@ -45,6 +45,10 @@ class World {
   /// its own replay clock starting at 0. A member is present only while its clock is within its
   /// recording; it is never pushed aside by the robot.
   void set_crowd(std::vector<ReplayedTrack> tracks, double radius);
+  /// Where the robot starts (its footprint, map frame): a member that the recording puts within
+  /// keep_away of it at time 0 is not in the scene yet; it enters later, as one whose recording
+  /// starts there (a recorded person was not standing inside the robot's shell).
+  void keep_crowd_off_start(const Polygon& footprint_map, double keep_away) noexcept;
   /// Advances the crowd's clock by dt; each member walks toward its recorded position, but a
   /// step that would bring its disc within keep_away of the robot's footprint slides round the
   /// robot at that distance (recorded people walk around a robot, they do not walk into it),
