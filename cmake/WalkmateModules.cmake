@@ -42,11 +42,13 @@ function(walkmate_module_closure out)
   set(${out} ${result} PARENT_SCOPE)
 endfunction()
 
-# walkmate_add_test(<name> MODULES <module>... [SOURCES <files>] [LABELS <labels>])
+# walkmate_add_test(<name> MODULES <module>... [SOURCES <files>] [LABELS <labels>] [RUN_SERIAL])
 #   A gtest executable linking the object files of the modules it tests (and what they use), so
-#   it can also test internals in src/. Each TEST() becomes its own CTest test.
+#   it can also test internals in src/. Each TEST() becomes its own CTest test. RUN_SERIAL: its
+#   tests run alone (closed loops with the planner on its own thread, which on the robot has a
+#   core; beside another test the corridor comes late and the walk is another walk).
 function(walkmate_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "MODULES;SOURCES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "MODULES;SOURCES;LABELS" ${ARGN})
   walkmate_module_closure(mods ${ARG_MODULES})
   add_executable(${name} ${ARG_SOURCES})
   foreach(m IN LISTS mods)
@@ -59,7 +61,12 @@ function(walkmate_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+  set(serial FALSE)
+  if(ARG_RUN_SERIAL)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" RUN_SERIAL ${serial})
 endfunction()
 
 # walkmate_link_module_objects(<library> <module>...)
