@@ -13,9 +13,7 @@ bool approach_limited(Twist2& proposed, double T, const LocalClearanceMap& clear
   const double zone = stopping_zone_m(v, T, d0, a);
   const SweepResult lane = clearance.sweep(map_T_base, proposed.linear(), DirectionFrame::base, zone);
   if (!lane.hit || lane.distance >= zone) return false;
-  // The speed whose zone is the lane: v^2 / (2 a) + v T = lane - d0.
-  const double room = std::max(0.0, lane.distance - d0);
-  const double allowed = a * (-T + std::sqrt(T * T + 2.0 * room / a));
+  const double allowed = speed_for_room_mps(std::max(0.0, lane.distance - d0), T, a);
   const double k = std::clamp(allowed / v, 0.0, 1.0);
   proposed.vx *= k;
   proposed.vy *= k;

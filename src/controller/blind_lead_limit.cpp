@@ -1,5 +1,7 @@
 #include "controller/blind_lead_limit.hpp"
 
+#include "controller/approach_limit.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -30,8 +32,7 @@ BlindLeadResult blind_lead_limited(Twist2& proposed, const SensorLayout& layout,
     // The echo is measured from the sonar; the shell reaches support() beyond the base origin.
     const double beyond_shell = r - (footprint.support(axis) - dot(spec.base_T_sensor.position(), axis));
     const double room = std::max(0.0, beyond_shell - stop_distance_m);
-    // The speed whose zone is the room (as approach_limited()): v^2 / (2 a) + v T = room.
-    const double allowed = a * (-T + std::sqrt(T * T + 2.0 * room / a));
+    const double allowed = speed_for_room_mps(room, T, a);
     if (lead <= allowed) continue;
     proposed.vx -= (lead - allowed) * axis.x;
     proposed.vy -= (lead - allowed) * axis.y;
