@@ -5,8 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "controller/approach_limit.hpp"
-#include "controller/blind_lead_limit.hpp"
+#include "controller/intent_source.hpp"
+#include "controller/motion_guards.hpp"
+#include "controller/step_status.hpp"
 #include "walkmate/blending/blender.hpp"
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/core/compliance.hpp"
@@ -18,79 +19,20 @@ namespace walkmate {
 
 
 namespace {
-constexpr double kTurnHorizonS = 0.5;  // how far ahead a turn's sweep is checked (s)
-}  // namespace
 
+// The step's memory from one cycle to the next, kept in one place and passed along.
+struct StepMemory {
+  Twist2 last_command;                 // what the base was sent last cycle (base frame)
+  bool way_blocked = false;            // the stop zone holds the base
+  double last_inline_plan_s = -1e300;  // inline_planning: step time of the last plan
+};
 
-namespace {
-
-// The stop zone (after Nav2's collision monitor): the lane the footprint sweeps straight
-// ahead, as long as it takes to react and brake at the wanted speed (the push, not the command:
-// a stopped base must not creep into a shrunken zone). The blend alone keeps only the stop
-// distance and the rule toward the nearest point: it crept on toward a person who stepped into
-// a narrow corridor, and the planner's corridor squeezed round them.
-//  - It stops for what appears in the way: an unmapped obstacle (not in the prior map) in the
-//    lane of the proposed motion, first seen less than kAppearedS ago. A chair seen from afar
-//    is older by the time it is that close: the corridor leads round it.
-//  - The stop holds (`holding`), whatever the corridor says, while the lane in the direction
-//    the person pushes holds any unmapped obstacle; it lifts as soon as the lasers see the lane
-//    clear.
-// The mapped walls stay the planner's and the blend's: no false stops there. Follow mode has no
-// push to hold for (the caller asks only in the assisted loop). Allocation-free.
-bool stop_zone_holds(bool holding, const LocalClearanceMap& clearance, const PlannerConfig& pc, const Pose2& map_T_base,
-                     const Twist2& proposed, const Twist2& u_h) noexcept {
-  constexpr double kAppearedS = 1.0;
-  if (pc.control.stop_zone_time_s <= 0.0) return false;
-  const double v = std::min(pc.limits.max_speed, std::max(norm(proposed.linear()), norm(u_h.linear())));
-  const double zone = stopping_zone_m(v, pc.control.stop_zone_time_s, pc.control.stop_distance_m, pc.limits.max_accel);
-  if (holding) {
-    const Vec2 along = norm(u_h.linear()) > 1e-3 ? u_h.linear() : proposed.linear();
-    return norm(along) > 1e-3 && clearance.sweep_unmapped(map_T_base, along, DirectionFrame::base, zone).hit;
-  }
-  if (!(norm(proposed.linear()) > 1e-3)) return false;
-  const SweepResult lane = clearance.sweep_unmapped(map_T_base, proposed.linear(), DirectionFrame::base, zone);
-  return lane.hit && clearance.unmapped_age(lane.obstacle_point, 0.15) < kAppearedS;
-}
-
-// Follow mode's corridor suggestion. The follow law already heads for its place at the person's
-// pace; the corridor (planned to that place, round live obstacles and walls) only steers when
-// the straight way there is blocked, i.e. when the path is a detour (longer than the straight
-// line by kDetourM): then it leads along its carrot at the law's pace before the proxemic rule
-// (pace_mps: a straight way that runs into the person is cut to nothing by the rule, the detour
-// goes round), with the law's turn (which keeps the person in a side laser). Otherwise the
-// corridor's carrot, a point on the straight line to where the place was, would only lag the
-// moving place.
-Twist2 follow_suggestion(const Corridor& corridor, const Pose2& map_T_base, const Twist2& u_h, double pace) noexcept {
-  constexpr double kDetourM = 0.15;
-  CorridorProjection pr;
-  if (!(pace > 1e-6) || !project(corridor, map_T_base.position(), pr)) return u_h;
-  const double left = corridor.length - pr.s;
-  if (left <= norm(corridor.goal.position() - map_T_base.position()) + kDetourM) return u_h;
-  const Vec2 to_carrot = rotate(carrot(corridor, pr).position() - map_T_base.position(), -map_T_base.yaw);  // base frame
-  if (!(norm(to_carrot) > 1e-6)) return u_h;
-  const Vec2 dir = normalized(to_carrot);
-  return Twist2{dir.x * pace, dir.y * pace, u_h.omega};
-}
-
-// Follow mode walks among people the tracker knows, also where the lasers do not see them
-// (Pepper's blind rear wedge and the gaps between its three lasers, where a passer-by sliding
-// round the base was touched): a tracked passer-by's predicted body, while its track is fresh,
-// is the nearest obstacle when it is nearer than what the lasers show. d and n_base (unit,
-// base frame, toward the obstacle) are replaced then. Allocation-free.
-void nearer_tracked_passer_by(const Follower& follower, const FollowerConfig& config, double now, const Pose2& map_T_base,
-                              double& d, Vec2& n_base) noexcept {
-  const PersonTracker& people = follower.tracker();
-  const int target_id = follower.target().track_id();
-  for (int i = 0; i < people.count(); ++i) {
-    const PersonTrack& t = people.track(i);
-    if (!t.confirmed() || t.id == target_id || now - t.last_update_s > config.passer_by_coast_s) continue;
-    const Vec2 q = t.position_at(now);
-    const double dist = follower.law().footprint_distance(map_T_base, q) - config.passer_by_radius_m;
-    if (dist < d && norm(q - map_T_base.position()) > 1e-6) {
-      d = dist;
-      n_base = rotate(normalized(q - map_T_base.position()), -map_T_base.yaw);
-    }
-  }
+// With no corridor, the safe version of the push is the suggestion. The study reduces only the
+// component of the motion that points at the obstacle, so the push with that component removed
+// (sliding along the wall) is what the robot would do on its own.
+Twist2 safe_part(const Twist2& u_h, const Vec2& n_base) noexcept {
+  const double toward = dot(u_h.linear(), n_base);
+  return toward > 0.0 ? Twist2{u_h.vx - toward * n_base.x, u_h.vy - toward * n_base.y, u_h.omega} : u_h;
 }
 
 }  // namespace
@@ -109,13 +51,94 @@ struct SharedController::Impl {
   Follower follower;
   CorridorPlanner planner;
   Blender blender;
-  Corridor corridor;  // the step's copy of the newest corridor (fixed capacity)
-  double last_inline_plan = -1e300;  // inline_planning: step time of the last plan
-  bool way_blocked = false;          // the stop zone holds the base (see step())
-  double inline_planning_s = 0.0;    // inline_planning: this step's planning time (not the step's)
-  LiveObstacles live; // the window's live obstacles for the planner (fixed capacity, no stack copy)
   StepDetails details;
+  PushSource push{intent, details.intent};
+  FollowSource follow{follower, config.follower};
+  IntentSource* source = &push;  // the mode's (configure())
+  Corridor corridor;  // the step's copy of the newest corridor (fixed capacity)
+  LiveObstacles live; // the window's live obstacles for the planner (fixed capacity, no stack copy)
+  StepMemory memory;
+  double inline_planning_s = 0.0;  // inline_planning: this step's planning time (not the step's)
+
+  bool plans() const noexcept { return config.use_planner && prior != nullptr; }
+  double nearest_obstacle(const StepInput& in, const Pose2& map_T_base, bool pose_ok, Vec2& n_base) noexcept;
+  KeepOff wall_limit(double d, const Vec2& n_base) const noexcept;
+  bool corridor_suggestion(const StepInput& in, const Pose2& map_T_base, const IntentReading& want, Twist2& u_c) noexcept;
+  Twist2 blend(const IntentReading& want, const Twist2& u_c, double d, const Vec2& n_base, const SafetyVerdict& verdict,
+               const Pose2& map_T_base, bool pose_ok, StepOutput& out, StatusVotes& votes) noexcept;
 };
+
+// The footprint's clearance d (m) to the prior map plus the live returns, and the unit direction
+// toward the nearest point (base frame). 1e9 when nothing is within range or there is no pose.
+double SharedController::Impl::nearest_obstacle(const StepInput& in, const Pose2& map_T_base, bool pose_ok,
+                                                Vec2& n_base) noexcept {
+  if (!pose_ok) return 1e9;
+  clearance.update(in.now, map_T_base, in.sensors);
+  // The planner plans on the prior map: what the lasers see beyond it goes along (decimated there).
+  if (plans()) {
+    clearance.live_obstacles(live, config.planning.live_prior_gap);
+    planner.set_live_obstacles(live);
+  }
+  const ClearanceResult c = clearance.clearance(map_T_base);
+  if (c.beyond_range) return 1e9;
+  n_base = rotate(c.direction, -map_T_base.yaw);
+  return c.distance;
+}
+
+// Follow mode's proxemic guard gives way to people but must not run into the building: toward
+// the nearest obstacle no faster than the base can brake for before the stop distance.
+KeepOff SharedController::Impl::wall_limit(double d, const Vec2& n_base) const noexcept {
+  if (!(d < 1e9)) return KeepOff{};
+  const double room = std::max(0.0, d - config.planner.control.stop_distance_m);
+  return KeepOff{n_base, std::sqrt(2.0 * config.planner.limits.max_accel * room)};
+}
+
+// Tells the planner's worker where the base is and what the person wants, and takes its newest
+// corridor; true with the corridor's suggestion in u_c (base frame).
+bool SharedController::Impl::corridor_suggestion(const StepInput& in, const Pose2& map_T_base, const IntentReading& want,
+                                                 Twist2& u_c) noexcept {
+  PlanRequest request{map_T_base, map_T_base.rotate_vector(want.u_h.linear()), in.now};
+  request.has_goal = want.has_goal;
+  request.goal = want.goal;
+  planner.request(request);
+  if (config.inline_planning && in.now - memory.last_inline_plan_s >= config.inline_planning_period_s) {
+    // Simulation only (see the config): the worker's job on this thread, not timed as the step's.
+    const auto p0 = std::chrono::steady_clock::now();
+    planner.plan_now();
+    inline_planning_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+    memory.last_inline_plan_s = in.now;
+  }
+  details.planner_status = planner.status();
+  if (!planner.latest(corridor)) return false;
+  u_c = source->suggestion(corridor, map_T_base, want);
+  return true;
+}
+
+// R_c(d) |u - u_h|^2 + (1 - R_c(d)) |u - u_c|^2 + smoothing, under the hard limits and the
+// clearance constraints (Blender).
+Twist2 SharedController::Impl::blend(const IntentReading& want, const Twist2& u_c, double d, const Vec2& n_base,
+                                     const SafetyVerdict& verdict, const Pose2& map_T_base, bool pose_ok, StepOutput& out,
+                                     StatusVotes& votes) noexcept {
+  BlendInput bi;
+  bi.intent = want.u_h;
+  bi.corridor = u_c;
+  bi.corridor_valid = true;  // u_c is the corridor's carrot, or the push's safe part
+  bi.previous = memory.last_command;
+  bi.dt = verdict.dt_s;
+  bi.clearance_m = d;
+  bi.obstacle_direction = n_base;
+  bi.clearance_gradient = -n_base;  // moving away from the witness point increases d fastest
+  bi.speed_factor = verdict.speed_factor;
+  if (pose_ok) source->keep_off(map_T_base, bi.keep_off_direction, bi.keep_off_speed_mps);
+  BlendOutput bo;
+  const Status bs = blender.blend(bi, bo);
+  details.blend_status = bs;
+  if (!is_ok(bs) || bs == Status::limited) votes.blend = bs;
+  out.active_constraint = bo.active_constraint;
+  out.fallback = bo.fallback;
+  out.solver_evaluations = bo.evaluations;
+  return bo.command;
+}
 
 SharedController::SharedController() : impl_(std::make_unique<Impl>()) {}
 SharedController::~SharedController() {
@@ -157,8 +180,10 @@ void SharedController::configure(const SharedControllerConfig& config, std::shar
       m.planner.start();
     }
   }
+  m.push.set_mode(config.mode);
+  m.source = config.mode == ControlMode::follow ? static_cast<IntentSource*>(&m.follow) : &m.push;
   m.details = StepDetails{};
-  m.way_blocked = false;
+  m.memory = StepMemory{};
   m.configured = true;
 }
 
@@ -184,231 +209,84 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     out.status = Status::not_configured;
     return out.status;
   }
-  StepDetails& det = m.details;
+  const ControlMode mode = m.config.mode;
+  StatusVotes votes;  // each stage's account; merged by priority at the end (step_status.hpp)
 
   // 1. The inputs: clock, freshness and validity of every source, latches, thermal guard.
   SafetyVerdict verdict;
-  const Status safety_status = m.safety.assess(in, verdict);
-  det.safety_status = safety_status;
+  votes.safety = m.details.safety_status = m.safety.assess(in, verdict);
+  m.details.speed_factor = verdict.speed_factor;
   const Pose2 map_T_base = in.map_T_base.value;
   const bool pose_ok = in.map_T_base.received() && is_finite(map_T_base);
 
-  // 2. Clearance of the footprint against the prior map plus live returns.
-  double d = 1e9;
+  // 2. Perception: the nearest obstacle to the footprint (the source may know nearer people).
   Vec2 n_base;
-  if (pose_ok) {
-    m.clearance.update(in.now, map_T_base, in.sensors);
-    // The planner plans on the prior map: what the lasers see beyond it goes along (decimated there).
-    if (m.config.use_planner && m.prior) {
-      m.clearance.live_obstacles(m.live, m.config.planning.live_prior_gap);
-      m.planner.set_live_obstacles(m.live);
-    }
-    const ClearanceResult c = m.clearance.clearance(map_T_base);
-    if (!c.beyond_range) {
-      d = c.distance;
-      n_base = rotate(c.direction, -map_T_base.yaw);
-    }
-  }
-  // Follow mode's proxemic guard gives way to people but must not run into the building: toward
-  // the nearest obstacle no faster than the base can brake for before the stop distance.
-  KeepOff wall;
-  if (d < 1e9) {
-    const double room = std::max(0.0, d - m.config.planner.control.stop_distance_m);
-    wall = KeepOff{n_base, std::sqrt(2.0 * m.config.planner.limits.max_accel * room)};
-  }
-  if (pose_ok && m.config.mode == ControlMode::follow) {
-    nearer_tracked_passer_by(m.follower, m.config.follower, in.now, map_T_base, d, n_base);
-  }
+  double d = m.nearest_obstacle(in, map_T_base, pose_ok, n_base);
+  const KeepOff wall = m.wall_limit(d, n_base);
+  if (pose_ok) m.source->nearest_obstacle(in.now, map_T_base, d, n_base);
   const double rc = m.law.value(d);
 
-  // 3. What the person wants: the push (assisted modes) or the follow target.
-  Twist2 u_h;
-  double pace = 0.0;
-  Status mode_status = Status::ok;
-  bool wants_motion = true;
-  if (m.config.mode == ControlMode::follow) {
-    // The therapist designates the person at the start through an external observation (a
-    // camera tracker or the console): the robot never picks someone on its own.
-    if (m.follower.target().state() == TargetState::none && in.person.fresh(in.now, m.config.follower.person_timeout_s) &&
-        !m.follower.looking_behind()) {
-      // Nobody tracked where the therapist points: the person stands in Pepper's rear blind
-      // wedge (131-229 deg). Turn so that a side laser sees behind, then take the person there.
-      if (m.follower.designate_observed(in.person) == 0) m.follower.look_behind(map_T_base);
-    }
-    if (pose_ok) m.follower.set_travel(map_T_base.rotate_vector(m.safety.last_command().linear()));
-    mode_status = m.follower.step(in.now, map_T_base, in.sensors, in.person, u_h);
-    const FollowedPerson& target = m.follower.target();
-    out.followed_person = {target.track_id(), target.state() == TargetState::tracking, target.predicted_position(in.now)};
-    pace = u_h.speed();
-    // Waiting and searching are normal follow states with their own motion (slowing down,
-    // turning to look, looking behind at the start): only a fault holds the base still.
-    wants_motion = is_ok(mode_status);
-  } else {
-    det.intent = m.intent.update(in.now, in.joints.value, in.sensors.contacts.value);
-    const intent::IntentOutput& io = det.intent;
-    // The therapist's reset gesture releases the one bumper latch, the safety layer's (from the
-    // next cycle: this one's verdict is taken).
-    if (io.latch_reset_asked) m.safety.reset_bumper_latch();
-    u_h = io.u_h;
-    pace = u_h.speed();
-    out.push_force_n = io.push_magnitude;
-    out.push_force = io.push_force;
-    out.intent_confidence = io.confidence;
-    if (!is_ok(io.status)) {
-      mode_status = io.status;
-      wants_motion = false;
-    } else if (io.locked) {
-      mode_status = Status::locked;
-      wants_motion = false;
-    } else if (!io.pushing && m.config.mode == ControlMode::assisted) {
-      mode_status = Status::idle;  // the assisted loop: no command below the push threshold K
-      wants_motion = false;
-    }
-  }
+  // 3. What the person wants: the push, or the follow target.
+  const IntentReading want = m.source->read(in, map_T_base, pose_ok, m.memory.last_command);
+  votes.source = want.status;
+  // The therapist's reset gesture releases the one bumper latch, the safety layer's (from the
+  // next cycle: this one's verdict is taken).
+  if (want.latch_reset_asked) m.safety.reset_bumper_latch();
 
-  // 4. The corridor: tell the worker where we are and what the person wants; take its newest.
-  // Follow mode asks for a corridor to the follow law's place beside the person while it has
-  // one (tracking), and steers with it only where the straight way is blocked (see
-  // follow_suggestion()).
+  // 4. The corridor's suggestion u_c; without a corridor, the push's safe part.
   Twist2 u_c;
-  bool corridor_valid = false;
-  const bool follow = m.config.mode == ControlMode::follow;
-  const bool follow_place = follow && m.follower.target().state() == TargetState::tracking && is_ok(mode_status);
-  if (m.config.use_planner && m.prior && pose_ok && (!follow || follow_place)) {
-    PlanRequest request{map_T_base, map_T_base.rotate_vector(u_h.linear()), in.now};
-    if (follow) {
-      const FollowDiagnostics& fd = m.follower.law().diagnostics();
-      request.has_goal = true;
-      request.goal = Pose2{fd.place.x, fd.place.y, fd.heading_rad};
-    }
-    m.planner.request(request);
-    if (m.config.inline_planning && in.now - m.last_inline_plan >= m.config.inline_planning_period_s) {
-      // Simulation only (see the config): the worker's job on this thread, not timed as the step's.
-      const auto p0 = std::chrono::steady_clock::now();
-      m.planner.plan_now();
-      m.inline_planning_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
-      m.last_inline_plan = in.now;
-    }
-    corridor_valid = m.planner.latest(m.corridor);
-    if (corridor_valid && follow) {
-      // The detour keeps the follow law's distance to the person (only a component toward
-      // them is removed, so going round them stays).
-      u_c = m.follower.keep_off_person(map_T_base, follow_suggestion(m.corridor, map_T_base, u_h, m.follower.law().diagnostics().pace_mps));
-    } else if (corridor_valid) {
-      u_c = suggest(m.corridor, map_T_base, pace);
-    }
-    det.planner_status = m.planner.status();
-  }
+  const bool corridor_valid =
+      m.plans() && pose_ok && want.wants_corridor && m.corridor_suggestion(in, map_T_base, want, u_c);
   if (!corridor_valid) {
-    // No corridor: the safe version of the push is the suggestion. The study reduces only the
-    // component of the motion that points at the obstacle, so the person's push with that
-    // component removed (sliding along the wall) is what the robot would do on its own.
-    const double toward = dot(u_h.linear(), n_base);
-    u_c = toward > 0.0 ? Twist2{u_h.vx - toward * n_base.x, u_h.vy - toward * n_base.y, u_h.omega} : u_h;
+    u_c = safe_part(want.u_h, n_base);
+    if (m.plans() && stage_of(m.details.planner_status) == 4) votes.corridor = Status::no_corridor;
   }
 
   // 5. The command: non-assisted follows the push and nothing else; the other loops blend.
-  const double speed_factor = verdict.speed_factor;  // the one thermal guard's (safety)
-  det.speed_factor = speed_factor;
-  Twist2 proposed;
-  Status status = mode_status;
-  Status proxemic_status = Status::ok;  // follow mode: the proxemic guard's account
-  if (verdict.stop) {
-    status = safety_status;
-  } else if (!wants_motion) {
-    proposed = Twist2{};  // decelerates to a stop within the limits (safety.apply)
-  } else if (m.config.mode == ControlMode::non_assisted) {
-    proposed = u_h;
+  Twist2 proposed;  // zero: decelerates to a stop within the limits (safety.apply)
+  const bool moves = !verdict.stop && want.wants_motion;
+  if (moves && mode == ControlMode::non_assisted) {
+    proposed = want.u_h;
     d = 1e9;  // the non-assisted loop ignores obstacles by definition
-  } else {
-    BlendInput bi;
-    bi.intent = u_h;
-    bi.corridor = u_c;
-    bi.corridor_valid = true;  // u_c is the corridor's carrot, or the push's safe component
-    bi.previous = m.safety.last_command();
-    bi.dt = m.safety.dt();
-    bi.clearance_m = d;
-    bi.obstacle_direction = n_base;
-    bi.clearance_gradient = -n_base;  // moving away from the witness point increases d fastest
-    bi.speed_factor = speed_factor;
-    if (follow && pose_ok) m.follower.proxemic_limit(map_T_base, bi.keep_off_direction, bi.keep_off_speed_mps);
-    BlendOutput bo;
-    const Status bs = m.blender.blend(bi, bo);
-    det.blend_status = bs;
-    proposed = bo.command;
-    out.active_constraint = bo.active_constraint;
-    // People do not give way to the robot: it moves out of the way of everyone it tracks (see
-    // ProxemicGuard), before the approach limit checks the way it takes (backing off included).
-    if (follow && pose_ok) {
-      const ProxemicVerdict pv = m.follower.guard_people(in.now, map_T_base, m.safety.last_command(), wall, proposed);
-      if (pv != ProxemicVerdict::clear) {
-        out.active_constraint = ActiveConstraint::proxemics;
-        proxemic_status = pv == ProxemicVerdict::cornered ? Status::person_too_close : Status::giving_way;
-      }
-    }
-    if (follow && pose_ok &&
-        approach_limited(proposed, m.config.follower.approach_time_s, m.clearance, m.config.planner.control.stop_distance_m,
-                         m.config.planner.limits.max_accel, map_T_base)) {
-      out.active_constraint = ActiveConstraint::approach;
-    }
-    out.fallback = bo.fallback;
-    out.solver_evaluations = bo.evaluations;
-    if (!is_ok(bs) || bs == Status::limited) status = bs;
-    if (proxemic_status == Status::person_too_close || (proxemic_status == Status::giving_way && is_ok(status))) {
-      status = proxemic_status;
-    }
-  }
-  if (status == Status::ok && is_ok(safety_status) && safety_status != Status::ok) status = safety_status;
-
-  // Turning is not in the blend's constraints (its problem separates v and omega) and Pepper's
-  // shell is not round: a turn in place can swing a corner into a wall. Predict the pose half a
-  // second ahead; if the turn would bring the shell inside the stop distance (and closer than
-  // now), drop the turn and keep the translation, which the blend has already made safe.
-  if (pose_ok && proposed.omega != 0.0 && m.config.mode != ControlMode::non_assisted) {
-    const ClearanceResult ahead = m.clearance.clearance(integrate(map_T_base, proposed, kTurnHorizonS));
-    if (!ahead.beyond_range && ahead.distance < m.config.planner.control.stop_distance_m && ahead.distance < d) {
-      proposed.omega = 0.0;
-      out.active_constraint = ActiveConstraint::clearance;
-    }
+  } else if (moves) {
+    proposed = m.blend(want, u_c, d, n_base, verdict, map_T_base, pose_ok, out, votes);
   }
 
-  // Where the base's back leads no laser sees: the motion that way is held to what the back
-  // sonar can stop for (see blind_lead_limit.hpp). The pushed walks only: follow mode turns to
-  // look behind, non-assisted ignores obstacles by definition.
-  if (pose_ok && m.config.mode == ControlMode::assisted && wants_motion && !verdict.stop) {
-    const ControlLoopConfig& loop = m.config.planner.control;
-    const BlindLeadResult blind = blind_lead_limited(proposed, m.config.layout, in.sensors, m.footprint,
-                                                     loop.blind_lead_reaction_s, loop.stop_distance_m,
-                                                     m.config.planner.limits.max_accel);
-    if (blind.limited) out.active_constraint = ActiveConstraint::blind_lead;
-    if (blind.blocked && is_ok(status)) status = Status::blind_way_blocked;
-  }
+  // 6. The guards on the blend's command, in order (motion_guards.hpp).
+  GuardScene scene{m.config,
+                   m.clearance,
+                   m.footprint,
+                   in.sensors,
+                   mode == ControlMode::follow ? &m.follower : nullptr,
+                   in.now,
+                   pose_ok,
+                   map_T_base,
+                   want.u_h,
+                   m.memory.last_command,
+                   d,
+                   wall,
+                   moves && mode != ControlMode::non_assisted,
+                   want.wants_motion,
+                   &m.memory.way_blocked};
+  run_motion_guards(mode, scene, proposed, out.active_constraint, votes);
 
-  // The stop zone (see stop_zone_holds()).
-  m.way_blocked = pose_ok && m.config.mode == ControlMode::assisted && wants_motion &&
-                  stop_zone_holds(m.way_blocked, m.clearance, m.config.planner, map_T_base, proposed, u_h);
-  if (m.way_blocked) {
-    // The whole command: turning in place swung the lane off the person, and the base then
-    // crept round them.
-    proposed = Twist2{};
-    out.active_constraint = ActiveConstraint::stop_zone;
-    if (is_ok(status)) status = Status::way_blocked;
-  }
-
-  // 6. The safety layer has the last word: stop distance, decelerating stops, limits.
+  // 7. The safety layer has the last word: stop distance, decelerating stops, limits.
   Twist2 command;
   const Status applied = m.safety.apply(verdict, proposed, d, n_base, command);
-  if (!is_ok(applied) && is_ok(status)) status = applied;
-  if (m.config.mode != ControlMode::follow && status == Status::ok && det.planner_status == Status::finished) {
-    status = Status::finished;
-  }
+  if (!is_ok(applied)) votes.applied = applied;
+  m.memory.last_command = command;
+  if (mode != ControlMode::follow && m.details.planner_status == Status::finished) votes.route = Status::finished;
 
   out.command = command;
-  out.status = status;
+  out.status = merge_status(votes);
   out.compliance = rc;
   out.clearance_m = d;
   out.obstacle_direction = n_base;
-  out.intent = u_h;
+  out.intent = want.u_h;
+  out.intent_confidence = want.confidence;
+  out.push_force_n = want.push_force_n;
+  out.push_force = want.push_force;
+  out.followed_person = want.followed;
   out.corridor_suggestion = u_c;
   out.corridor_valid = corridor_valid;
   if (command.is_zero() && !proposed.is_zero() && out.active_constraint == ActiveConstraint::none) {
@@ -416,7 +294,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   }
   out.step_duration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - m.inline_planning_s;
   m.inline_planning_s = 0.0;
-  return status;
+  return out.status;
 }
 
 void SharedController::set_locked(bool locked) noexcept { impl_->intent.set_locked(locked); }

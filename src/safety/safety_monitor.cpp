@@ -77,10 +77,10 @@ Status SafetyMonitor::assess(const StepInput& in, SafetyVerdict& v) noexcept {
   // A clock that stalls or runs backwards makes every freshness judgement meaningless. The
   // newest time seen is kept, so after a clock reset the robot holds until reset() is called.
   if (!std::isfinite(in.now) || (have_time_ && in.now <= last_now_)) {
-    dt_ = config_.nominal_dt_s;
+    v.dt_s = dt_ = config_.nominal_dt_s;
     return v.status = Status::input_invalid_time;
   }
-  dt_ = have_time_ ? std::min(in.now - last_now_, config_.max_dt_s) : config_.nominal_dt_s;
+  v.dt_s = dt_ = have_time_ ? std::min(in.now - last_now_, config_.max_dt_s) : config_.nominal_dt_s;
   last_now_ = in.now;
   have_time_ = true;
 

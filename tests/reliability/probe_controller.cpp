@@ -48,6 +48,7 @@ Status ProbeController::step(const StepInput& in, StepOutput& out) noexcept {
   r.fallback = out.fallback;
   r.active_constraint = out.active_constraint;
   r.corridor_valid = out.corridor_valid;
+  r.status = out.status;
   r.solver_evaluations = out.solver_evaluations;
   if (shared_ != nullptr) r.planner_status = shared_->details().planner_status;
   records_.push_back(r);

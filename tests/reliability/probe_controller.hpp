@@ -24,6 +24,7 @@ struct ProbeRecord {
   bool joints_changed = true;      ///< a watched joint's angle or current differs from last cycle
   int max_temperature_status = 0;  ///< hottest of knee and hip pitch (ALMemory status 0..3)
   Status planner_status = Status::not_configured;
+  Status status = Status::not_configured;  ///< the step's (StepOutput::status)
   Fallback fallback = Fallback::none;  ///< the blend's fallback this cycle
   ActiveConstraint active_constraint = ActiveConstraint::none;
   bool corridor_valid = false;

@@ -198,13 +198,19 @@ TEST(FaultScenarios, FrozenJointSensorsStopTheRobotAndTheWalkResumes) {
 
 TEST(FaultScenarios, NoPathHoldsSafe) {
   const ProbedRun& r = run_of("fault_no_path");
-  int no_path = 0;
+  int no_path = 0, said = 0, silent = 0;
   std::map<std::string, int> planner;
   for (const ProbeRecord& p : r.probe->records()) {
     ++planner[to_string(p.planner_status)];
-    no_path += p.planner_status == Status::planning_no_path || p.planner_status == Status::planning_goal_invalid;
+    const bool none = p.planner_status == Status::planning_no_path || p.planner_status == Status::planning_goal_invalid;
+    no_path += none;
+    said += p.status == Status::no_corridor;
+    // Without a corridor the step must say so, unless something more important is reported.
+    silent += none && !p.corridor_valid && p.status == Status::ok;
   }
   EXPECT_GT(no_path, 0) << "the planner should say the route point cannot be reached";
+  EXPECT_GT(said, 0) << "the step should tell the therapist there is no way to the route point";
+  EXPECT_EQ(silent, 0) << "cycles with no corridor reported as plain ok";
   EXPECT_EQ(r.log.collisions, 0);
   EXPECT_FALSE(r.log.reached_goal);
   EXPECT_GT(r.metrics.min_clearance_m, 0.0);

@@ -4,15 +4,21 @@
 // the compliance R_c(d) of the exact footprint clearance d as the hard weighting, behind the
 // safety layer. One object composes the modules:
 //
-//   StepInput --> SafetyMonitor.assess (clock, freshness, validity, frozen joints, bumper latch,
-//             |                          thermal guard)
-//             +-> LocalClearanceMap      (prior map + live laser/sonar/bumper hits, exact d, n, g)
-//             +-> IntentEstimator        (assisted / non-assisted: joint signals -> u_h)
-//             |   or Follower            (follow: leg tracking -> u_h)
-//             +-> CorridorPlanner        (worker thread; lock-free latest corridor -> u_c)
-//             +-> Blender                (R_c(d) |u-u_h|^2 + (1-R_c(d)) |u-u_c|^2 + smoothing,
-//             |                           hard limits and clearance constraints)
-//             +-> SafetyMonitor.apply    (stop distance, decelerating stop) --> StepOutput
+//   StepInput --> 1 SafetyMonitor.assess  (clock, freshness, validity, frozen joints, bumper latch,
+//             |                           thermal guard)
+//             +-> 2 LocalClearanceMap     (prior map + live laser/sonar/bumper hits: d, n)
+//             +-> 3 the intent source     (pushed modes: IntentEstimator, joints -> u_h;
+//             |                            follow: Follower, leg tracking -> u_h)
+//             +-> 4 CorridorPlanner       (worker thread; lock-free latest corridor -> u_c)
+//             +-> 5 Blender               (R_c(d) |u-u_h|^2 + (1-R_c(d)) |u-u_c|^2 + smoothing,
+//             |                            hard limits and clearance constraints)
+//             +-> 6 the motion guards     (in order: proxemics, approach, turn sweep, blind lead,
+//             |                            stop zone)
+//             +-> 7 SafetyMonitor.apply   (stop distance, decelerating stop) --> StepOutput
+//
+// Every stage votes for the status in its own slot; one merge with a documented priority table
+// decides StepOutput::status (src/controller/step_status.hpp). The step's memory (the last
+// command, the stop zone's hold) is explicit state, passed to the stages that read it.
 //
 // The study's loops: assisted = a command only while the push exceeds the threshold K, the
 // therapist has unlocked motion, and nothing blocks the way (the blend's constraints);

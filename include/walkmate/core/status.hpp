@@ -18,6 +18,8 @@ enum class Status : std::int16_t {
   searching_person = 5,   ///< Follow mode: the track is lost; slowing down and turning to look.
   limited = 6,            ///< A command was computed but the thermal or speed guard reduced it.
   giving_way = 7,         ///< Follow mode: a person comes near; the robot moves out of their way.
+  no_corridor = 8,        ///< The planner finds no corridor to the goal: the robot goes with the
+                          ///< push's safe part (or the follow law), with no guidance round obstacles.
 
   // --- input (-1xx): stale, missing or invalid data from a source ----------------------------
   input_stale_odometry = -101,  ///< No fresh base pose/odometry within its timeout.
@@ -47,8 +49,10 @@ enum class Status : std::int16_t {
   perception_outside_map = -302,///< The robot's pose is outside the mapped region.
 
   // --- planning (-4xx) -------------------------------------------------------------------------
-  planning_no_path = -401,      ///< No corridor leads to the goal; the robot holds still.
-  planning_goal_invalid = -402, ///< The route point or look-ahead goal is in an obstacle.
+  planning_no_path = -401,      ///< The planner's own result: no path to the goal within its budget. The
+                                ///< step does not stop for it: it reports no_corridor and goes on.
+  planning_goal_invalid = -402, ///< The planner's own result: the route point or look-ahead goal is in an
+                                ///< obstacle (the step reports no_corridor).
 
   // --- optimisation (-5xx) ---------------------------------------------------------------------
   optimisation_failed = -501,   ///< Solver and projection both failed: decelerating to a stop.

@@ -20,6 +20,7 @@ namespace walkmate {
 struct SafetyVerdict {
   Status status = Status::ok;     ///< ok, limited, or the fault that stops the robot
   bool stop = false;              ///< the robot must be brought to a stop
+  double dt_s = 0.02;             ///< the step time apply() uses: now - previous now, capped at max_dt_s
   double speed_factor = 1.0;      ///< thermal guard factor in [0, 1] for the speed limits
   double hottest_c = 0.0;         ///< the hottest guarded joint's temperature
   JointId hottest = JointId::knee_pitch;
