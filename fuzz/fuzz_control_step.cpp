@@ -153,7 +153,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int step = 0; step < kMaxSteps && !in.empty(); ++step) {
     const std::uint8_t mask = in.u8();
     body::Push push;
-    push.contact = static_cast<body::Contact>(in.u8() % body::kContactCount);
+    push.contact = static_cast<ContactPoint>(in.u8() % kContactPointCount);
     push.force = Vec2{in.in(-60.0, 60.0), in.in(-40.0, 40.0)};
     push.lean_load = in.in(0.0, 200.0);
     push.lateral_offset = in.in(-0.2, 0.2);

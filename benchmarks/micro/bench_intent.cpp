@@ -21,7 +21,7 @@ std::vector<JointSignals> recorded_walk(int samples) {
   for (int k = 0; k < samples; ++k) {
     const double t = k * 0.02;
     const double fx = (k % 250) < 200 ? 15.0 + 4.0 * std::sin(2.0 * kPi * 5.0 * t) : 0.0;
-    m.step(0.02, body::Push{body::Contact::back, {fx, 4.0 * std::sin(0.5 * t)}, 0.0, 0.0});
+    m.step(0.02, body::Push{ContactPoint::back, {fx, 4.0 * std::sin(0.5 * t)}, 0.0, 0.0});
     out.push_back(m.signals());
   }
   return out;
@@ -56,7 +56,7 @@ void BM_BodyModelStep20ms(benchmark::State& state) {
   double t = 0.0;
   for (auto _ : state) {
     t += 0.02;
-    m.step(0.02, body::Push{body::Contact::back, {15.0 + 3.0 * std::sin(t), 2.0}, 0.0, 0.0});
+    m.step(0.02, body::Push{ContactPoint::back, {15.0 + 3.0 * std::sin(t), 2.0}, 0.0, 0.0});
     benchmark::DoNotOptimize(m.signals());
   }
 }

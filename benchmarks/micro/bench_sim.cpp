@@ -21,7 +21,7 @@ double thread_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-walkmate::Scenario scenario(const std::string& path, std::optional<walkmate::Mode> mode = std::nullopt,
+walkmate::Scenario scenario(const std::string& path, std::optional<walkmate::ControlMode> mode = std::nullopt,
                             std::optional<walkmate::UserProfile> profile = std::nullopt) {
   walkmate::Scenario s = walkmate::load_scenario(path);
   if (mode) s.mode = *mode;

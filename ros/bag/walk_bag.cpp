@@ -229,8 +229,7 @@ int write_walk_bag(const std::string& scenario_file, const std::string& controll
     const std::filesystem::path parent = std::filesystem::path(bag_path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
     rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
-    const ControlMode mode = s.mode == Mode::follow ? ControlMode::follow
-                             : s.mode == Mode::non_assisted ? ControlMode::non_assisted : ControlMode::assisted;
+    const ControlMode mode = s.mode;
     write_cycles(bag, rec, simulation.config().layout, simulation.prior_map(), mode);
     bag.close();
     std::printf("bag: %s: %s with %s, %zu cycles (%.2f s), %d collisions, %s\n", bag_path.c_str(), s.name.c_str(),

@@ -17,19 +17,18 @@ namespace {
 intent::PatientProfile profile_for(const Scenario& s) {
   intent::PatientProfile p;
   p.name = to_string(s.user.profile);
+  p.contact = s.user.contact;
   switch (s.user.contact) {
-    case Contact::back:
-      p.contact = intent::ContactPoint::back;
+    case ContactPoint::back:
+    case ContactPoint::count:
       break;
-    case Contact::front_shoulders:
-      p.contact = intent::ContactPoint::front_shoulders;
+    case ContactPoint::front_shoulders:
       p.reversed = true;  // the person stands in front: the base drives reversed (finding 3)
       break;
-    case Contact::neck:
+    case ContactPoint::neck:
       // The hemiplegic patient's neck input (finding 4): the head pitch carries the forward push,
       // the hip roll the sideways one. The head yaw is not an input: a forward push a few
       // centimetres off the head's middle twists it as a sideways push would.
-      p.contact = intent::ContactPoint::neck;
       for (std::size_t j = 0; j < p.inputs.size(); ++j) p.inputs[j].enabled = false;
       p.inputs[static_cast<std::size_t>(JointId::head_pitch)].enabled = true;
       p.inputs[static_cast<std::size_t>(JointId::hip_roll)].enabled = true;
@@ -50,11 +49,7 @@ BaselineConfig baseline_config(const ControllerSetup& setup) {
 
 SharedControllerConfig blend_config(const ControllerSetup& setup) {
   SharedControllerConfig c;
-  switch (setup.scenario.mode) {
-    case Mode::assisted: c.mode = ControlMode::assisted; break;
-    case Mode::non_assisted: c.mode = ControlMode::non_assisted; break;
-    case Mode::follow: c.mode = ControlMode::follow; break;
-  }
+  c.mode = setup.scenario.mode;
   c.planner.limits.max_speed = setup.scenario.limits.max_speed;
   c.planner.limits.max_accel = setup.scenario.limits.max_accel;
   c.intent.supervision.start_locked = false;

@@ -38,7 +38,7 @@ RunMetrics compute_metrics(const Scenario& s, const sim::RunLog& log, const sim:
   int agree_n = 0, intent_n = 0, push_n = 0;
   double follow_sum = 0.0;
   int in_band = 0;
-  const bool follow = s.mode == Mode::follow;
+  const bool follow = s.mode == ControlMode::follow;
   FollowMetrics fm;
   fm.min_distance_m = 1e9;
   fm.band_min_m = config.follow_band_min_m;

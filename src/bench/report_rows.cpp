@@ -24,7 +24,7 @@ struct ScenarioFacts {
 ScenarioFacts facts_of(const Scenario& s) {
   ScenarioFacts f;
   f.map = std::filesystem::path(s.map).stem().string();
-  f.contact = s.mode == Mode::follow ? "none" : to_string(s.user.contact);
+  f.contact = s.mode == ControlMode::follow ? "none" : to_string(s.user.contact);
   f.kind = derive_kind(s);
   f.mode = to_string(s.mode);
   f.profile = to_string(s.user.profile);
@@ -62,7 +62,7 @@ double number_of(const json& row, const char* key) {
 }  // namespace
 
 std::string derive_kind(const Scenario& s) {
-  if (s.mode == Mode::follow) return s.user.track ? "follow_track" : "follow";
+  if (s.mode == ControlMode::follow) return s.user.track ? "follow_track" : "follow";
   if (!s.faults.empty()) return "fault";
   bool moving = false, fixed = false;
   for (const ObstacleSpec& o : s.obstacles) (o.type == ObstacleSpec::Type::moving ? moving : fixed) = true;

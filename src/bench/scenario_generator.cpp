@@ -169,10 +169,10 @@ std::vector<GeneratedScenario> generate_scenarios(const std::string& map_yaml, c
     std::vector<std::string> comment = header(space.stem(), options.seed, i, kind);
     comment.insert(comment.end(), walk->comment.begin(), walk->comment.end());
     out.push_back(finish(s, comment, out_dir));
-    if (options.twins && s.mode == Mode::assisted) {
+    if (options.twins && s.mode == ControlMode::assisted) {
       Scenario twin = s;
       twin.name += "_non_assisted";
-      twin.mode = Mode::non_assisted;
+      twin.mode = ControlMode::non_assisted;
       twin.expect = ExpectSpec{};
       comment.push_back("twin: the same walk without assistance (non_assisted: the robot complies with the push alone)");
       out.push_back(finish(twin, comment, out_dir));

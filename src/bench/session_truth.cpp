@@ -24,7 +24,7 @@ session::SessionTruth session_truth(const sim::Simulation& simulation, const sim
     for (const TimedWaypoint& p : mv.waypoints) path.push_back({p.x, p.y});
     if (path.size() >= 2) t.people_paths.push_back(std::move(path));
   }
-  if (simulation.scenario().mode == Mode::follow) {
+  if (simulation.scenario().mode == ControlMode::follow) {
     std::vector<Vec2> person;
     for (std::size_t i = 0; i < log.steps.size(); i += 10) person.push_back(log.steps[i].person);
     if (person.size() >= 2) t.people_paths.push_back(std::move(person));
@@ -36,9 +36,7 @@ session::SessionInfo session_info(const Scenario& s) {
   session::SessionInfo info;
   info.patient_id = "simulated walker (" + s.name + ", seed " + std::to_string(s.seed) + ")";
   info.profile_id = to_string(s.user.profile);
-  info.mode = s.mode == Mode::follow         ? session::SessionMode::follow
-              : s.mode == Mode::non_assisted ? session::SessionMode::non_assisted
-                                             : session::SessionMode::assisted;
+  info.mode = s.mode;
   info.knee_temperature_limit_c = SafetyConfig{}.thermal.stop_c;  // the controllers' default guard
   return info;
 }

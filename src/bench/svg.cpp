@@ -65,7 +65,7 @@ std::string run_svg(const sim::Simulation& simulation, const sim::RunLog& log, c
     out += fmt("<circle cx='%.2f' cy='%.2f' ", v.px(s.route.back().x), v.py(s.route.back().y));
     out += fmt("r='%.2f' fill='none' stroke='#3060ff' stroke-width='%.1f'/>\n", s.goal_tolerance * scale, 2.0);
   }
-  if (s.mode == Mode::follow) {
+  if (s.mode == ControlMode::follow) {
     out += "<polyline fill='none' stroke='#a040c0' stroke-width='2' points='";
     for (std::size_t i = 0; i < log.steps.size(); i += 10) {
       out += fmt("%.2f,%.2f ", v.px(log.steps[i].person.x), v.py(log.steps[i].person.y));

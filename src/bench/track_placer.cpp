@@ -99,7 +99,7 @@ CrowdChoice choose_crowd(const MapSpace& space, const RecordedWalk& w, const Tra
   CrowdChoice choice;
   Scenario trial;
   trial.file = w.path;
-  trial.mode = Mode::follow;
+  trial.mode = ControlMode::follow;
   trial.user.track = track;
   trial.user.track->path = w.path;
   CrowdSpec spec;

@@ -15,7 +15,7 @@ namespace {
 
 const UserProfile kPushingProfiles[] = {UserProfile::steady, UserProfile::fatigue, UserProfile::tremor,
                                         UserProfile::hemiplegic, UserProfile::heavy_leaner};
-const Contact kContacts[] = {Contact::back, Contact::front_shoulders, Contact::neck};
+const ContactPoint kContacts[] = {ContactPoint::back, ContactPoint::front_shoulders, ContactPoint::neck};
 const FaultSpec::Kind kFaultKinds[] = {FaultSpec::Kind::dropout, FaultSpec::Kind::stale, FaultSpec::Kind::noise,
                                        FaultSpec::Kind::ghost, FaultSpec::Kind::freeze};
 
@@ -57,13 +57,13 @@ std::optional<BuiltWalk> pushed_walk(MapSpace& space, GeneratorRng& rng, std::si
   if (!route) return std::nullopt;
   BuiltWalk w;
   Scenario& s = w.scenario;
-  s.mode = Mode::assisted;
+  s.mode = ControlMode::assisted;
   s.user.profile = kPushingProfiles[ordinal % 5];
   s.user.contact = kContacts[(ordinal / 5) % 3];
   s.user.force_scale = rng.uniform(0.5, 2.0);
   s.user.speed = rng.uniform(0.2, 0.35);
   const double heading = route->start_heading();
-  const double yaw = s.user.contact == Contact::front_shoulders ? wrap_angle(heading + kPi) : heading;
+  const double yaw = s.user.contact == ContactPoint::front_shoulders ? wrap_angle(heading + kPi) : heading;
   s.start = Pose2{route->start.x, route->start.y, yaw};
   s.route = route->points;
   s.duration = route->length() / *s.user.speed * 1.6 + 30.0;
@@ -71,7 +71,7 @@ std::optional<BuiltWalk> pushed_walk(MapSpace& space, GeneratorRng& rng, std::si
   w.comment.push_back(route_note(*route));
   w.comment.push_back(std::string("user: ") + to_string(s.user.profile) + ", pushes at " + to_string(s.user.contact) +
                       fmt(", %.2f m/s, force x %.2f", *s.user.speed, s.user.force_scale) +
-                      (s.user.contact == Contact::front_shoulders ? " (base reversed: start yaw = heading + pi)" : ""));
+                      (s.user.contact == ContactPoint::front_shoulders ? " (base reversed: start yaw = heading + pi)" : ""));
   return w;
 }
 
@@ -148,7 +148,7 @@ std::optional<BuiltWalk> follow_route(MapSpace& space, GeneratorRng& rng, std::s
   const double heading = route->start_heading();
   BuiltWalk w;
   Scenario& s = w.scenario;
-  s.mode = Mode::follow;
+  s.mode = ControlMode::follow;
   s.user.profile = UserProfile::crutch;
   s.user.speed = rng.uniform(0.19, 0.25);
   s.start = Pose2{route->start.x, route->start.y, heading};
@@ -174,7 +174,7 @@ std::optional<BuiltWalk> follow_track(WalkContext& context, GeneratorRng& rng, s
   if (!placed) return std::nullopt;
   BuiltWalk w;
   Scenario& s = w.scenario;
-  s.mode = Mode::follow;
+  s.mode = ControlMode::follow;
   s.start = placed->robot_start;
   s.user.profile = UserProfile::crutch;
   s.user.track = placed->track;

@@ -28,24 +28,6 @@ std::string bad(const std::string& key, double v, const char* rule) {
 
 }  // namespace
 
-const char* to_string(Contact c) noexcept {
-  switch (c) {
-    case Contact::back: return "back";
-    case Contact::front_shoulders: return "front_shoulders";
-    case Contact::neck: return "neck";
-    case Contact::count: break;
-  }
-  return "?";
-}
-
-std::optional<Contact> contact_from_string(std::string_view name) noexcept {
-  for (int i = 0; i < kContactCount; ++i) {
-    const auto c = static_cast<Contact>(i);
-    if (name == to_string(c)) return c;
-  }
-  return std::nullopt;
-}
-
 std::string check(const BodyModelConfig& c) {
   for (int i = 0; i < kJointCount; ++i) {
     const JointParams& p = c.joints[static_cast<std::size_t>(i)];
@@ -102,11 +84,11 @@ std::string check(const BodyModelConfig& c) {
     if (!std::isfinite(m.mass) || m.mass < 0.0 || !std::isfinite(m.com.x) || !std::isfinite(m.com.z))
       return bad(std::string(mass_names[i]) + ".mass", m.mass, "mass must be >= 0 and the COM finite");
   }
-  for (int i = 0; i < kContactCount; ++i) {
+  for (int i = 0; i < kContactPointCount; ++i) {
     const BodyPoint& p = c.contacts[static_cast<std::size_t>(i)];
-    const double min_z = static_cast<Contact>(i) == Contact::neck ? kHeadAxisHeight : kHipRollAxisHeight;
+    const double min_z = static_cast<ContactPoint>(i) == ContactPoint::neck ? kHeadAxisHeight : kHipRollAxisHeight;
     if (!std::isfinite(p.x) || !std::isfinite(p.z) || p.z <= min_z || p.z > 1.3 || std::fabs(p.x) > 0.3)
-      return bad(std::string("contacts.") + to_string(static_cast<Contact>(i)) + ".z", p.z,
+      return bad(std::string("contacts.") + to_string(static_cast<ContactPoint>(i)) + ".z", p.z,
                  "must lie above the joint it loads (hip roll, or the head axis for the neck) and on the body");
   }
   return {};
@@ -115,7 +97,7 @@ std::string check(const BodyModelConfig& c) {
 std::array<double, kJointCount> push_torques(const BodyModelConfig& c, const Push& p) noexcept {
   std::array<double, kJointCount> tau{};
   const auto ci = static_cast<std::size_t>(p.contact);
-  if (ci >= static_cast<std::size_t>(kContactCount)) return tau;
+  if (ci >= static_cast<std::size_t>(kContactPointCount)) return tau;
   const BodyPoint at = c.contacts[ci];
   const double fx = p.force.x, fy = p.force.y, fz = -std::max(0.0, p.lean_load), ry = p.lateral_offset;
   // Pitch axes (about +y) at x = 0: tau_y = r_z F_x - r_x F_z.
@@ -124,7 +106,7 @@ std::array<double, kJointCount> push_torques(const BodyModelConfig& c, const Pus
   tau[kHipPitch] = kJointSign[kHipPitch] * pitch(kHipPitchAxisHeight);
   // Roll axis (about +x): tau_x = r_y F_z - r_z F_y.
   tau[kHipRoll] = kJointSign[kHipRoll] * (ry * fz - (at.z - kHipRollAxisHeight) * fy);
-  if (p.contact == Contact::neck) {
+  if (p.contact == ContactPoint::neck) {
     const double rx = at.x - kHeadAxisX, rz = at.z - kHeadAxisHeight;
     tau[kHeadPitch] = kJointSign[kHeadPitch] * (rz * fx - rx * fz);
     // Yaw axis (about +z): tau_z = r_x F_y - r_y F_x.

@@ -11,11 +11,6 @@
 
 namespace walkmate {
 
-const char* to_string(ControlMode m) noexcept {
-  const char* name = schema::option_name(kControlModeNames, m);
-  return name ? name : "?";
-}
-
 BlendSettings shared_blend_defaults() {
   BlendSettings b;
   b.lateral_correction_mps = 0.05;

@@ -27,16 +27,6 @@ bool is_head(int j) {
 
 }  // namespace
 
-const char* to_string(ContactPoint c) noexcept {
-  switch (c) {
-    case ContactPoint::back: return "back";
-    case ContactPoint::front_shoulders: return "front_shoulders";
-    case ContactPoint::neck: return "neck";
-    case ContactPoint::count: break;
-  }
-  return "?";
-}
-
 const char* to_string(EastWest e) noexcept { return e == EastWest::rotation ? "rotation" : "lateral"; }
 
 std::string check(const PatientProfile& p) {

@@ -16,15 +16,6 @@ namespace walkmate {
 
 namespace fs = std::filesystem;
 
-const char* to_string(Mode m) noexcept {
-  switch (m) {
-    case Mode::assisted: return "assisted";
-    case Mode::non_assisted: return "non_assisted";
-    case Mode::follow: return "follow";
-  }
-  return "?";
-}
-
 const char* to_string(UserProfile p) noexcept {
   switch (p) {
     case UserProfile::steady: return "steady";
@@ -33,15 +24,6 @@ const char* to_string(UserProfile p) noexcept {
     case UserProfile::hemiplegic: return "hemiplegic";
     case UserProfile::heavy_leaner: return "heavy_leaner";
     case UserProfile::crutch: return "crutch";
-  }
-  return "?";
-}
-
-const char* to_string(Contact c) noexcept {
-  switch (c) {
-    case Contact::back: return "back";
-    case Contact::front_shoulders: return "front_shoulders";
-    case Contact::neck: return "neck";
   }
   return "?";
 }
@@ -112,7 +94,7 @@ UserSpec read_user(const yaml::Fields& f, const std::string& scenario_path, yaml
   });
   problems.check([&] {
     const std::string contact = f.choice("contact", "back", {"back", "front_shoulders", "neck"});
-    u.contact = contact == "back" ? Contact::back : contact == "neck" ? Contact::neck : Contact::front_shoulders;
+    u.contact = contact == "back" ? ContactPoint::back : contact == "neck" ? ContactPoint::neck : ContactPoint::front_shoulders;
   });
   problems.check([&] {
     if (auto s = f.optional_map("start")) u.start = read_point(*s);
@@ -287,7 +269,7 @@ Scenario read_scenario(const yaml::Fields& f, const std::string& path, yaml::Pro
   problems.check([&] { s.start = read_pose(f.map("start"), false); });
   problems.check([&] {
     const std::string mode = f.choice("mode", {"assisted", "non_assisted", "follow"});
-    s.mode = mode == "assisted" ? Mode::assisted : mode == "follow" ? Mode::follow : Mode::non_assisted;
+    s.mode = mode == "assisted" ? ControlMode::assisted : mode == "follow" ? ControlMode::follow : ControlMode::non_assisted;
   });
   read_entries(f, "route", problems, [&](const yaml::Fields& p) { s.route.push_back(read_point(p)); });
   problems.check([&] { s.goal_tolerance = f.number_in("goal_tolerance", 0.5, 0.01, 100.0); });
@@ -318,7 +300,7 @@ Scenario read_scenario(const yaml::Fields& f, const std::string& path, yaml::Pro
     problems.check(
         [&] { f.fail("route", "", "is required (a list of {x, y}) unless user.track gives a recorded walk"); });
   }
-  if (problems.clean("mode") && s.user.track && s.mode != Mode::follow) {
+  if (problems.clean("mode") && s.user.track && s.mode != ControlMode::follow) {
     problems.check([&] { f.fail("user.track", "", "a recorded track is only for follow mode (mode: follow)"); });
   }
   s.version = 1;

@@ -51,7 +51,7 @@ class Story {
   }
 
  private:
-  bool follow() const { return s_.info.mode == SessionMode::follow; }
+  bool follow() const { return s_.info.mode == ControlMode::follow; }
   std::string say(const char* key, std::initializer_list<std::pair<const char*, std::string>> v = {}) const {
     return text::say(lang_, key, v);
   }

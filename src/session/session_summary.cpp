@@ -9,18 +9,6 @@
 
 namespace walkmate::session {
 
-const char* to_string(SessionMode m) noexcept {
-  switch (m) {
-    case SessionMode::assisted:
-      return "assisted";
-    case SessionMode::non_assisted:
-      return "non_assisted";
-    case SessionMode::follow:
-      return "follow";
-  }
-  return "unknown";
-}
-
 const char* to_string(TakeoverReason r) noexcept {
   switch (r) {
     case TakeoverReason::low_compliance:

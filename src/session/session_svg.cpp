@@ -219,7 +219,7 @@ void fault_sign(std::string& out, double x, double y, double r) {
 }
 
 const char* variant_of(const SessionSummary& s) {
-  return s.info.mode == SessionMode::follow ? "follow" : "";
+  return s.info.mode == ControlMode::follow ? "follow" : "";
 }
 
 void marks_layer(std::string& out, const SessionSummary& s, const View& v, const std::string& lang, double plot_h) {

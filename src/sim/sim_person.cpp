@@ -45,27 +45,16 @@ ProfileParams profile_params(UserProfile profile) {
   return p;
 }
 
-Vec2 SimPerson::contact_offset(Contact c) {
+Vec2 SimPerson::contact_offset(ContactPoint c) {
   // Standing at arm's reach from the shell: 0.3 m behind its back (x -0.25), or in front of its
   // front face (x 0.18) for front_shoulders.
-  return c == Contact::front_shoulders ? Vec2{0.48, 0.0} : Vec2{-0.55, 0.0};
+  return c == ContactPoint::front_shoulders ? Vec2{0.48, 0.0} : Vec2{-0.55, 0.0};
 }
-
-namespace {
-body::Contact to_body(Contact c) {
-  switch (c) {
-    case Contact::back: return body::Contact::back;
-    case Contact::front_shoulders: return body::Contact::front_shoulders;
-    case Contact::neck: return body::Contact::neck;
-  }
-  return body::Contact::back;
-}
-}  // namespace
 
 SimPerson::SimPerson(const Scenario& s, std::optional<ReplayedTrack> track, std::uint64_t seed)
     : p_(profile_params(s.user.profile)),
       contact_(s.user.contact),
-      follow_(s.mode == Mode::follow),
+      follow_(s.mode == ControlMode::follow),
       track_(std::move(track)),
       goal_tolerance_(s.goal_tolerance),
       rng_(seed) {
@@ -189,7 +178,7 @@ void SimPerson::update_assisted(double t, double dt, const Pose2& robot, Vec2 ro
   const bool pushing = norm(f_base) > 1e-6;
   if (pushing || !stopped) f_base.y += p_.lateral_bias * act;
   state_.in_contact = true;
-  state_.push.contact = to_body(contact_);
+  state_.push.contact = contact_;
   state_.push.force = f_base;
   state_.push.lean_load = p_.lean_load;
   state_.push.lateral_offset = p_.lateral_offset;

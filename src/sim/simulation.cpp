@@ -70,7 +70,7 @@ RunLog Simulation::run(Controller& controller) const {
   RunLog log;
   log.tremor_hz = person.tremor_hz();
   log.person_path = person.path();
-  const bool follow = s.mode == Mode::follow;
+  const bool follow = s.mode == ControlMode::follow;
   const std::size_t max_steps = static_cast<std::size_t>(std::ceil(s.duration / dt));
   log.steps.reserve(max_steps + 1);
 

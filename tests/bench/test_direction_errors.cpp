@@ -25,7 +25,7 @@ sim::StepRecord sideways_push(double t, Vec2 estimate, Twist2 intent) {
 
 RunMetrics metrics_of(const std::vector<sim::StepRecord>& steps) {
   Scenario s;
-  s.mode = Mode::assisted;
+  s.mode = ControlMode::assisted;
   sim::RunLog log;
   log.steps = steps;
   return compute_metrics(s, log, sim::SimConfig{});

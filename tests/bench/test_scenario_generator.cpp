@@ -60,7 +60,7 @@ void check_map(const std::string& stem) {
     kinds.insert(s.kind);
     profiles.insert(to_string(s.user.profile));
     modes.insert(to_string(s.mode));
-    if (s.mode != Mode::follow) {
+    if (s.mode != ControlMode::follow) {
       contacts.insert(to_string(s.user.contact));
       ASSERT_GE(s.route.size(), 2u) << g.file;
       ASSERT_LE(s.route.size(), 4u) << g.file;
@@ -76,7 +76,7 @@ void check_map(const std::string& stem) {
       EXPECT_GE(s.user.force_scale, 0.5 - 1e-3);
       EXPECT_LE(s.user.force_scale, 2.0 + 1e-3);
       const double heading = std::atan2(s.route[0].y - s.start.y, s.route[0].x - s.start.x);
-      const double want = s.user.contact == Contact::front_shoulders ? heading + kPi : heading;
+      const double want = s.user.contact == ContactPoint::front_shoulders ? heading + kPi : heading;
       EXPECT_NEAR(wrap_angle(s.start.yaw - want), 0.0, 1e-3) << g.file;
     }
     std::vector<ObstacleSpec> statics;
@@ -100,7 +100,7 @@ void check_map(const std::string& stem) {
     tracks += s.user.track.has_value();
     crowds += s.crowd.has_value();
     if (g.twin) {
-      EXPECT_EQ(s.mode, Mode::non_assisted);
+      EXPECT_EQ(s.mode, ControlMode::non_assisted);
     }
   }
   EXPECT_EQ(originals, 200u);

@@ -14,8 +14,8 @@ const JointState& joint(const BodyModel& m, JointId j) { return m.signals()[j]; 
 }  // namespace
 
 TEST(BodyModel, ContactNamesRoundTrip) {
-  for (int i = 0; i < kContactCount; ++i) {
-    const auto c = static_cast<Contact>(i);
+  for (int i = 0; i < kContactPointCount; ++i) {
+    const auto c = static_cast<ContactPoint>(i);
     EXPECT_EQ(contact_from_string(to_string(c)), c);
   }
   EXPECT_FALSE(contact_from_string("elbow").has_value());
@@ -42,7 +42,7 @@ TEST(BodyModel, PushTorquesFollowTheLeverArms) {
   t = push_torques(c, p);
   EXPECT_NEAR(t[0], 0.10 * 100.0, 1e-9);  // world -r_x F_z = -10 N m, URDF sign flips it
   // Neck contact loads the head joints too.
-  p = Push{Contact::neck, {10.0, 5.0}, 0.0, 0.0};
+  p = Push{ContactPoint::neck, {10.0, 5.0}, 0.0, 0.0};
   t = push_torques(c, p);
   EXPECT_GT(t[4], 0.0);  // forward push on the back of the head: looks down (positive pitch)
   EXPECT_NE(t[3], 0.0);

@@ -83,7 +83,7 @@ struct Loop {
 
 inline body::Push forward_push(double newtons) {
   body::Push p;
-  p.contact = body::Contact::back;
+  p.contact = ContactPoint::back;
   p.force = Vec2{newtons, 0.0};
   return p;
 }

@@ -9,7 +9,7 @@
 
 namespace walkmate::intent::test {
 
-inline body::Contact to_body(ContactPoint c) { return static_cast<body::Contact>(static_cast<int>(c)); }
+inline ContactPoint to_body(ContactPoint c) { return static_cast<ContactPoint>(static_cast<int>(c)); }
 
 struct Harness {
   body::BodyModel robot;

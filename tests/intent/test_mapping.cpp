@@ -132,7 +132,7 @@ TEST(IntentMapping, AnOffCentreForwardPushOnTheNeckIsNotReadAsSideways) {
   Harness h(p);
   const auto off_centre = [&](Vec2 f, double seconds) {
     IntentOutput o;
-    for (double s = 0.0; s < seconds - 1e-9; s += h.dt) o = h.step(body::Push{body::Contact::neck, f, 0.0, 0.12});
+    for (double s = 0.0; s < seconds - 1e-9; s += h.dt) o = h.step(body::Push{ContactPoint::neck, f, 0.0, 0.12});
     return o;
   };
   IntentOutput o = off_centre({9.0, 0.0}, 2.0);

@@ -23,7 +23,7 @@ bench::ControllerFactory reversed_blend(double blind_lead_reaction_s) {
     c.planner.limits.max_accel = s.scenario.limits.max_accel;
     c.planner.control.blind_lead_reaction_s = blind_lead_reaction_s;
     c.intent.supervision.start_locked = false;
-    c.patient.contact = intent::ContactPoint::front_shoulders;
+    c.patient.contact = ContactPoint::front_shoulders;
     c.patient.reversed = true;
     c.layout = s.layout;
     c.inline_planning = true;
@@ -44,7 +44,7 @@ int steps_with(const ProbedRun& r, Status s) {
 
 TEST(BlindLead, ReversedWalkStopsShortOfABoxOnlyTheBackSonarSees) {
   const Scenario s = suite_scenario("care_home_front_shoulders_box_behind");
-  ASSERT_EQ(s.user.contact, Contact::front_shoulders);
+  ASSERT_EQ(s.user.contact, ContactPoint::front_shoulders);
   const ProbedRun with = run_probed(s);  // the benchmark's blend, the default configuration
   const ProbedRun without = run_probed(s, "", {}, reversed_blend(0.0));
   std::cout << "box behind a reversed walk: with the blind-lead limit " << with.log.collisions

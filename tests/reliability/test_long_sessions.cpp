@@ -90,8 +90,8 @@ TEST(LongSessions, ThirtyMinutesOfEveryProfile) {
       s.user.profile = profiles[i];
       s.name = base.name + "_" + to_string(profiles[i]);
       s.seed = base.seed + i;
-      if (profiles[i] == UserProfile::hemiplegic) s.user.contact = Contact::neck;  // as the suite's patient
-      if (profiles[i] == UserProfile::crutch) s.mode = Mode::follow;               // no contact: follow mode
+      if (profiles[i] == UserProfile::hemiplegic) s.user.contact = ContactPoint::neck;  // as the suite's patient
+      if (profiles[i] == UserProfile::crutch) s.mode = ControlMode::follow;               // no contact: follow mode
       const auto prepare = [&](ProbeController& p) {
         p.pace_until_planner_ready(0.02, 20.0);
         p.count_allocations(kWarmup_s, base.duration + 1.0);

@@ -26,7 +26,7 @@ TEST(Scenario, ReadsEveryFieldOfTheContract) {
   EXPECT_EQ(s.name, "g4s_every_field");
   EXPECT_NE(s.map_path.find("maps/g4s_office.yaml"), std::string::npos);
   EXPECT_DOUBLE_EQ(s.start.x, 12.73);
-  EXPECT_EQ(s.mode, Mode::assisted);
+  EXPECT_EQ(s.mode, ControlMode::assisted);
   ASSERT_EQ(s.route.size(), 2u);
   EXPECT_DOUBLE_EQ(s.route[1].y, 21.0);
   EXPECT_DOUBLE_EQ(s.goal_tolerance, 0.4);
@@ -36,7 +36,7 @@ TEST(Scenario, ReadsEveryFieldOfTheContract) {
   EXPECT_DOUBLE_EQ(s.user.force_scale, 1.5);
   ASSERT_TRUE(s.user.speed.has_value());
   EXPECT_DOUBLE_EQ(*s.user.speed, 0.25);
-  EXPECT_EQ(s.user.contact, Contact::front_shoulders);
+  EXPECT_EQ(s.user.contact, ContactPoint::front_shoulders);
   ASSERT_EQ(s.obstacles.size(), 3u);
   EXPECT_EQ(s.obstacles[0].type, ObstacleSpec::Type::box);
   EXPECT_DOUBLE_EQ(s.obstacles[0].pose.yaw, 0.3);
@@ -59,13 +59,13 @@ TEST(Scenario, ReadsEveryFieldOfTheContract) {
 TEST(Scenario, DefaultsOfOptionalFieldsAreTheSpecs) {
   const Scenario s = load_scenario(kData + "/good/minimal.yaml");
   EXPECT_DOUBLE_EQ(s.start.yaw, 0.0);
-  EXPECT_EQ(s.mode, Mode::non_assisted);
+  EXPECT_EQ(s.mode, ControlMode::non_assisted);
   EXPECT_DOUBLE_EQ(s.goal_tolerance, 0.5);
   EXPECT_DOUBLE_EQ(s.duration, 180.0);
   EXPECT_EQ(s.user.profile, UserProfile::steady);
   EXPECT_DOUBLE_EQ(s.user.force_scale, 1.0);
   EXPECT_FALSE(s.user.speed.has_value());
-  EXPECT_EQ(s.user.contact, Contact::back);
+  EXPECT_EQ(s.user.contact, ContactPoint::back);
   EXPECT_DOUBLE_EQ(s.limits.max_speed, 0.35);  // the clinical trial's
   EXPECT_DOUBLE_EQ(s.limits.max_accel, 0.3);
   EXPECT_TRUE(s.obstacles.empty());
@@ -75,7 +75,7 @@ TEST(Scenario, DefaultsOfOptionalFieldsAreTheSpecs) {
 
 TEST(Scenario, FollowTrackInsteadOfRoute) {
   const Scenario s = load_scenario(kData + "/good/follow_track.yaml");
-  EXPECT_EQ(s.mode, Mode::follow);
+  EXPECT_EQ(s.mode, ControlMode::follow);
   EXPECT_TRUE(s.route.empty());
   ASSERT_TRUE(s.user.track.has_value());
   EXPECT_EQ(s.user.track->id, 12);

@@ -146,7 +146,7 @@ TEST(SessionPlainWords, FollowModeHasItsOwnWords) {
   SessionRecorder rec;
   rec.configure(SessionConfig{});
   SessionInfo info;
-  info.mode = SessionMode::follow;
+  info.mode = ControlMode::follow;
   info.patient_id = "P-017";
   info.profile_id = "crutch_left";
   info.date = "2026-12-19T09:30:00Z";

@@ -75,7 +75,7 @@ TEST(SessionRealtime, RecordNeverAllocates) {
   rec.configure(c);
   SessionInfo info;
   info.patient_id = "a patient id longer than any short-string buffer";
-  info.mode = SessionMode::follow;
+  info.mode = ControlMode::follow;
   rec.set_info(info);
   PatternController inner;
   RecordingController wrapped(inner, rec);

@@ -12,11 +12,11 @@ using namespace walkmate;
 using namespace walkmate::sim;
 
 namespace {
-Scenario corridor(UserProfile p, Contact c = Contact::back) {
+Scenario corridor(UserProfile p, ContactPoint c = ContactPoint::back) {
   Scenario s;
   s.name = "t";
   s.start = {0.0, 0.0, 0.0};
-  s.mode = Mode::assisted;
+  s.mode = ControlMode::assisted;
   s.route = {{200.0, 0.0}};
   s.user.profile = p;
   s.user.contact = c;
@@ -168,7 +168,7 @@ TEST(SimPerson, ForceScaleMultipliesThePush) {
 
 TEST(SimPerson, CrutchWalksWithoutContactAndStops) {
   Scenario s = corridor(UserProfile::crutch);
-  s.mode = Mode::follow;
+  s.mode = ControlMode::follow;
   SimPerson p(s, std::nullopt, 3);
   const Pose2 robot{0.0, 5.0, 0.0};  // far to the side: never in the way
   Polygon fp;
@@ -196,7 +196,7 @@ TEST(SimPerson, ReplayedTrackFollowsTheRecordedPositions) {
   const Pose2 transform{-6.665, -5.76, -1.71};
   const ReplayedTrack track(samples, 0.04, 3.0, transform);
   Scenario s = corridor(UserProfile::crutch);
-  s.mode = Mode::follow;
+  s.mode = ControlMode::follow;
   SimPerson p(s, track, 3);
   const Pose2 robot{50.0, 50.0, 0.0};
   Polygon fp;

@@ -29,21 +29,15 @@
 #include <string_view>
 
 #include "walkmate/core/geometry.hpp"
+#include "walkmate/core/modes.hpp"
 #include "walkmate/core/sensor_data.hpp"
 
 namespace walkmate::body {
 
-/// Where the person's hands are (docs/scenarios.md `user.contact`).
-enum class Contact : std::uint8_t { back = 0, front_shoulders, neck, count };
-inline constexpr int kContactCount = static_cast<int>(Contact::count);
-/// "back", "front_shoulders", "neck".
-const char* to_string(Contact c) noexcept;
-/// The contact for a spec name, or nothing for an unknown name.
-std::optional<Contact> contact_from_string(std::string_view name) noexcept;
 
 /// One push, held for a step.
 struct Push {
-  Contact contact = Contact::back;
+  ContactPoint contact = ContactPoint::back;
   Vec2 force;               ///< planar force on the robot at the contact, base frame (N)
   double lean_load = 0.0;   ///< downward load of the person's weight at the contact (N, >= 0)
   double lateral_offset = 0.0;  ///< y offset of the hands' centre from the midline (m), e.g. a
@@ -128,7 +122,7 @@ struct BodyModelConfig {
   MassPoint head{1.51893, {-0.0349, 1.1015}};           ///< distal to HeadPitch
   /// Contact points at zero pose (base frame): upper back, front of the shoulders, back of the
   /// head (docs/pepper-platform.md 1.3: torso 0.82 m, shoulders 0.907 m at x -0.057, head 0.99 m).
-  std::array<BodyPoint, kContactCount> contacts{{{-0.10, 0.86}, {0.0, 0.91}, {-0.11, 1.05}}};
+  std::array<BodyPoint, kContactPointCount> contacts{{{-0.10, 0.86}, {0.0, 0.91}, {-0.11, 1.05}}};
   std::uint64_t seed = 1;                ///< seed of the current noise
 };
 

@@ -13,6 +13,7 @@
 #include "walkmate/blending/blend_config.hpp"
 #include "walkmate/clearance/footprint.hpp"
 #include "walkmate/clearance/local_clearance_map.hpp"
+#include "walkmate/core/modes.hpp"
 #include "walkmate/control/planner_config.hpp"
 #include "walkmate/core/sensor_layout.hpp"
 #include "walkmate/follow/follower.hpp"
@@ -22,9 +23,6 @@
 #include "walkmate/safety/safety_config.hpp"
 
 namespace walkmate {
-
-enum class ControlMode { assisted, non_assisted, follow };
-const char* to_string(ControlMode m) noexcept;
 
 /// The blend's settings in the shared controller: lateral_correction_mps = 0.05 m/s.
 BlendSettings shared_blend_defaults();

@@ -7,14 +7,10 @@
 #include <cstdint>
 #include <string>
 
+#include "walkmate/core/modes.hpp"
 #include "walkmate/core/sensor_data.hpp"
 
 namespace walkmate::intent {
-
-/// Where the person's hands are (docs/scenarios.md `user.contact`).
-enum class ContactPoint : std::uint8_t { back = 0, front_shoulders, neck, count };
-inline constexpr int kContactPointCount = static_cast<int>(ContactPoint::count);
-const char* to_string(ContactPoint c) noexcept;
 
 /// What a sideways push (east/west) asks for. Patients preferred rotation (finding 1).
 enum class EastWest : std::uint8_t { rotation = 0, lateral };

@@ -9,16 +9,13 @@
 
 #include "walkmate/core/error.hpp"
 #include "walkmate/core/geometry.hpp"
+#include "walkmate/core/modes.hpp"
 
 namespace walkmate {
 
-enum class Mode { assisted, non_assisted, follow };
 enum class UserProfile { steady, fatigue, tremor, hemiplegic, heavy_leaner, crutch };
-enum class Contact { back, front_shoulders, neck };
 
-const char* to_string(Mode m) noexcept;
 const char* to_string(UserProfile p) noexcept;
-const char* to_string(Contact c) noexcept;
 
 /// A recorded walk to replay (ETH/UCY format: tab-separated "frame id x y").
 struct TrackSpec {
@@ -53,7 +50,7 @@ struct UserSpec {
   UserProfile profile = UserProfile::steady;
   double force_scale = 1.0;            ///< multiplies the profile's push force
   std::optional<double> speed;         ///< preferred speed (m/s); profile default when absent
-  Contact contact = Contact::back;
+  ContactPoint contact = ContactPoint::back;
   std::optional<Vec2> start;           ///< follow mode: where the person starts
   std::optional<TrackSpec> track;      ///< follow mode: replay a recorded walk
 };
@@ -101,7 +98,7 @@ struct Scenario {
   std::string map;         ///< as written
   std::string map_path;    ///< resolved against the scenario's folder
   Pose2 start{};
-  Mode mode = Mode::assisted;
+  ControlMode mode = ControlMode::assisted;
   std::vector<Vec2> route;
   double goal_tolerance = 0.5;
   double duration = 180.0;

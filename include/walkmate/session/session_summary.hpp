@@ -8,14 +8,10 @@
 #include <vector>
 
 #include "walkmate/core/geometry.hpp"
+#include "walkmate/core/modes.hpp"
 #include "walkmate/core/status.hpp"
 
 namespace walkmate::session {
-
-/// How the robot was used in the session: the wording of the summary follows it (nobody
-/// pushes in follow mode).
-enum class SessionMode { assisted, non_assisted, follow };
-const char* to_string(SessionMode m) noexcept;
 
 /// Who walked, when and how: what the therapist's records need next to the figures. Set once,
 /// outside the control loop (SessionRecorder::set_info).
@@ -24,7 +20,7 @@ struct SessionInfo {
   std::string date;
   std::string patient_id;  ///< the therapist's id of the patient (empty: not given)
   std::string profile_id;  ///< the patient profile the controller ran with (empty: not given)
-  SessionMode mode = SessionMode::assisted;
+  ControlMode mode = ControlMode::assisted;
   /// The thermal stop's temperature (safety's ThermalConfig::stop_c, deg C); NaN: not given, the
   /// knee's temperature is then reported without its limit.
   double knee_temperature_limit_c = std::numeric_limits<double>::quiet_NaN();

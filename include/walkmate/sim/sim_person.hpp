@@ -83,7 +83,7 @@ class SimPerson {
   /// The tremor frequency drawn for this run (0 when not tremor).
   double tremor_hz() const noexcept { return tremor_hz_; }
   /// Where the person stands relative to the robot while in contact (base frame).
-  static Vec2 contact_offset(Contact c);
+  static Vec2 contact_offset(ContactPoint c);
 
  private:
   double activity(double t) const noexcept;  // fatigue factor on speed and push
@@ -93,7 +93,7 @@ class SimPerson {
   void update_follow(double t, double dt, const Polygon& footprint_map, double speed, bool stopped);
 
   ProfileParams p_;
-  Contact contact_;
+  ContactPoint contact_;
   bool follow_;
   std::vector<Vec2> route_;
   std::optional<ReplayedTrack> track_;
