@@ -109,6 +109,24 @@ struct IntentEstimator::Impl final : detail::EventSink {
            std::isfinite(s.temperature) && s.temperature_status >= 0 && s.temperature_status <= 3;
   }
 
+  using JointArray = std::array<double, kN>;
+  struct PushEstimate {
+    Vec2 force;  // planar push at the contact, base frame (N)
+    double magnitude = 0.0;
+    bool pose_moved = false;  // an input joint's commanded pose left the calibrated one
+    double forward_min = std::numeric_limits<double>::infinity(), forward_max = -std::numeric_limits<double>::infinity();
+    double forward_abs = 0.0;
+    int forward_inputs = 0;
+  };
+  bool inputs_valid(double now, const JointSignals& js, IntentOutput& out) noexcept;
+  void joint_loads(double dt, const JointSignals& js, JointArray& load, JointArray& theta_raw) noexcept;
+  void calibrate(double now, const JointSignals& js, const JointArray& load, const JointArray& theta_raw) noexcept;
+  PushEstimate estimate_push(const JointSignals& js, const JointArray& load, const JointArray& theta_raw,
+                             IntentOutput& out) noexcept;
+  void detect(double now, double magnitude) noexcept;
+  void personalise(double dt, double magnitude) noexcept;
+  Twist2 twist(const Vec2& force) const noexcept;
+  double confidence(const PushEstimate& e, bool ready) const noexcept;
   IntentOutput update(double now, const JointSignals& js, const ContactSensors& cs) noexcept;
 };
 
@@ -242,35 +260,29 @@ IntentOutput IntentEstimator::update(double now, const JointSignals& joints, con
   return impl_->update(now, joints, contacts);
 }
 
-IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, const ContactSensors& cs) noexcept {
-  IntentOutput out;
-  current = &out;
-  out.threshold = threshold;
+// The update's jobs, in the order update() runs them.
 
-  // --- input validity --------------------------------------------------------------------------
-  bool ok_time = std::isfinite(now) && !(std::isfinite(last_now) && now < last_now);
+// Only a finite, forward clock and finite joint readings can be estimated from.
+bool IntentEstimator::Impl::inputs_valid(double now, const JointSignals& js, IntentOutput& out) noexcept {
+  const bool ok_time = std::isfinite(now) && !(std::isfinite(last_now) && now < last_now);
   bool ok_joints = true;
   for (const JointState& s : js.joints) ok_joints = ok_joints && valid(s);
-  if (!ok_time || !ok_joints) {
-    if (!input_bad) raise(std::isfinite(now) ? now : last_now, IntentEventType::invalid_input, ok_time ? 1.0 : 0.0);
-    input_bad = true;
-    out.status = ok_time ? Status::input_invalid_joints : Status::input_invalid_time;
-    out.locked = touch.locked();
-    out.bumper_pressed = touch.bumper_pressed();
-    current = nullptr;
-    return out;
+  if (ok_time && ok_joints) {
+    input_bad = false;
+    return true;
   }
-  input_bad = false;
-  const double dt = std::isfinite(last_now) ? now - last_now : cfg.sample_period;
-  last_now = now;
+  if (!input_bad) raise(std::isfinite(now) ? now : last_now, IntentEventType::invalid_input, ok_time ? 1.0 : 0.0);
+  input_bad = true;
+  out.status = ok_time ? Status::input_invalid_joints : Status::input_invalid_time;
+  out.locked = touch.locked();
+  out.bumper_pressed = touch.bumper_pressed();
+  return false;
+}
 
-  // --- supervision and heat ----------------------------------------------------------------------
-  touch.update(now, cs, *this);
-  thermal.update(now, dt, js, *this);
-
-  // --- eq. 1-3 per joint -------------------------------------------------------------------------
+// Eq. 1-2 per joint: the signed total torque from the motor current and the deflection, and the
+// joint's filtered velocity (for the friction model).
+void IntentEstimator::Impl::joint_loads(double dt, const JointSignals& js, JointArray& load, JointArray& theta_raw) noexcept {
   const double v_alpha = ema_alpha(dt, 1.0 / (2.0 * kPi * cfg.detection.velocity_cutoff_hz));
-  std::array<double, kN> load{}, theta_raw{};
   for (std::size_t j = 0; j < kN; ++j) {
     const JointState& s = js.joints[j];
     const JointModel& jm = cfg.joints[j];
@@ -285,65 +297,70 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
     if (dt > 0.0 && prev_sensed[j] == prev_sensed[j]) velocity[j] += v_alpha * ((s.sensed - prev_sensed[j]) / dt - velocity[j]);
     prev_sensed[j] = s.sensed;
   }
+}
 
-  // --- calibration of tau_m -------------------------------------------------------------------
-  if (calibrating) {
-    if (cal_pending_start) {
-      cal_pending_start = false;
-      cal_end = now + cal_duration;
-      cal_sum_load = {};
-      cal_sum_theta = {};
-      cal_sum_cmd = {};
-      cal_sum_sq_knee = 0.0;
-      cal_count = 0;
-    }
-    for (std::size_t j = 0; j < kN; ++j) {
-      cal_sum_load[j] += load[j];
-      cal_sum_theta[j] += theta_raw[j];
-      cal_sum_cmd[j] += js.joints[j].commanded;
-    }
-    cal_sum_sq_knee += load[kKnee] * load[kKnee];
-    ++cal_count;
-    if (now >= cal_end - 1e-9 && cal_count >= 5) {
-      const double n = static_cast<double>(cal_count);
-      const double mean_knee = cal_sum_load[kKnee] / n;
-      const double sd = std::sqrt(std::max(0.0, cal_sum_sq_knee / n - mean_knee * mean_knee));
-      calibrating = false;
-      if (sd > cfg.calibration_max_std) {
-        raise(now, IntentEventType::calibration_failed, sd);
-        if (!have_holding) {  // nothing to fall back on: try again
-          calibrating = true;
-          cal_pending_start = true;
-        }
-      } else {
-        for (std::size_t j = 0; j < kN; ++j) {
-          tau_m[j] = cal_sum_load[j] / n;
-          theta_offset[j] = cal_sum_theta[j] / n;
-          q_cal[j] = cal_sum_cmd[j] / n;
-        }
-        have_holding = true;
-        pose_warned = false;
-        reset_filters();
-        pushing = false;
-        above_since = below_since = -1.0;
-        raise(now, IntentEventType::calibration_done, tau_m[kKnee]);
-      }
-    }
+// The holding torque tau_m, the deflection offset and the calibrated pose: averaged while the
+// person does not touch the robot; a calibration too noisy to trust is refused.
+void IntentEstimator::Impl::calibrate(double now, const JointSignals& js, const JointArray& load,
+                                      const JointArray& theta_raw) noexcept {
+  if (!calibrating) return;
+  if (cal_pending_start) {
+    cal_pending_start = false;
+    cal_end = now + cal_duration;
+    cal_sum_load = {};
+    cal_sum_theta = {};
+    cal_sum_cmd = {};
+    cal_sum_sq_knee = 0.0;
+    cal_count = 0;
   }
+  for (std::size_t j = 0; j < kN; ++j) {
+    cal_sum_load[j] += load[j];
+    cal_sum_theta[j] += theta_raw[j];
+    cal_sum_cmd[j] += js.joints[j].commanded;
+  }
+  cal_sum_sq_knee += load[kKnee] * load[kKnee];
+  ++cal_count;
+  if (!(now >= cal_end - 1e-9 && cal_count >= 5)) return;
+  const double n = static_cast<double>(cal_count);
+  const double mean_knee = cal_sum_load[kKnee] / n;
+  const double sd = std::sqrt(std::max(0.0, cal_sum_sq_knee / n - mean_knee * mean_knee));
+  calibrating = false;
+  if (sd > cfg.calibration_max_std) {
+    raise(now, IntentEventType::calibration_failed, sd);
+    if (!have_holding) {  // nothing to fall back on: try again
+      calibrating = true;
+      cal_pending_start = true;
+    }
+    return;
+  }
+  for (std::size_t j = 0; j < kN; ++j) {
+    tau_m[j] = cal_sum_load[j] / n;
+    theta_offset[j] = cal_sum_theta[j] / n;
+    q_cal[j] = cal_sum_cmd[j] / n;
+  }
+  have_holding = true;
+  pose_warned = false;
+  reset_filters();
+  pushing = false;
+  above_since = below_since = -1.0;
+  raise(now, IntentEventType::calibration_done, tau_m[kKnee]);
+}
 
-  // V_m and the force estimate.
+// Eq. 3: the external torque per joint (total minus friction minus holding) and the planar push
+// at the contact from the profile's input joints; out.motion gets every joint's V_m.
+IntentEstimator::Impl::PushEstimate IntentEstimator::Impl::estimate_push(const JointSignals& js, const JointArray& load,
+                                                                         const JointArray& theta_raw,
+                                                                         IntentOutput& out) noexcept {
+  PushEstimate e;
   double fx_sum = 0.0, fy_sum = 0.0, wx = 0.0, wy = 0.0;
-  double fwd_min = std::numeric_limits<double>::infinity(), fwd_max = -fwd_min, fwd_abs = 0.0;
-  int forward_inputs = 0;
-  bool pose_moved = false;
-  std::array<double, kN> theta_err{};
+  JointArray theta_err{};
   for (std::size_t j = 0; j < kN; ++j) theta_err[j] = theta_raw[j] - theta_offset[j];
   // Gravity's moment grows with the tilt. The upper body above the hip tilts with both pitch
   // joints, so the hip pitch's share couples into the knee and the knee's error into the hip.
   // Beyond gravity_tilt_max the deflection is the push's, not the weight's (a saturated motor).
   const double tilt_max = cfg.detection.gravity_tilt_max;
   const auto weight_tilt = [tilt_max](double a) { return std::clamp(a, -tilt_max, tilt_max); };
-  std::array<double, kN> tilt{};
+  JointArray tilt{};
   for (std::size_t j = 0; j < kN; ++j) tilt[j] = weight_tilt(theta_err[j]);
   tilt[kHipPitch] = weight_tilt(theta_err[kKnee] + theta_err[kHipPitch]);
   for (std::size_t j = 0; j < kN; ++j) {
@@ -355,7 +372,7 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
     out.motion[j] = {tau_ext, theta_filter[j].step(theta_err[j])};
     const JointInput& in = profile.inputs[j];
     if (!in.enabled) continue;
-    if (have_holding && std::fabs(js.joints[j].commanded - q_cal[j]) > cfg.pose_tolerance) pose_moved = true;
+    if (have_holding && std::fabs(js.joints[j].commanded - q_cal[j]) > cfg.pose_tolerance) e.pose_moved = true;
     const double force = in.gain * jm.sign * tau_ext / lever[j];
     if (lateral_joint(j)) {
       fy_sum += force;
@@ -363,69 +380,67 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
     } else {
       fx_sum += force;
       wx += 1.0;
-      fwd_min = std::min(fwd_min, force);
-      fwd_max = std::max(fwd_max, force);
-      fwd_abs += std::fabs(force);
-      ++forward_inputs;
+      e.forward_min = std::min(e.forward_min, force);
+      e.forward_max = std::max(e.forward_max, force);
+      e.forward_abs += std::fabs(force);
+      ++e.forward_inputs;
     }
   }
-  const Vec2 force{wx > 0.0 ? fx_sum / wx : 0.0, wy > 0.0 ? fy_sum / wy : 0.0};
-  const double magnitude = norm(force);
-  out.push_force = force;
-  out.push_magnitude = magnitude;
-  if (pose_moved && !pose_warned) {
-    pose_warned = true;
-    raise(now, IntentEventType::recalibration_needed, 0.0);
-  }
-  const bool ready = have_holding && !calibrating && !pose_moved;
+  e.force = Vec2{wx > 0.0 ? fx_sum / wx : 0.0, wy > 0.0 ? fy_sum / wy : 0.0};
+  e.magnitude = norm(e.force);
+  return e;
+}
 
-  // --- detection: threshold K with hysteresis and debounce --------------------------------------
+// The threshold K with hysteresis and debounce, both ways.
+void IntentEstimator::Impl::detect(double now, double magnitude) noexcept {
   const DetectionConfig& d = cfg.detection;
-  if (ready) {
-    if (!pushing) {
-      if (magnitude > threshold) {
-        if (above_since < 0.0) above_since = now;
-        if (now - above_since >= d.on_debounce - 1e-9) {
-          pushing = true;
-          below_since = -1.0;
-          raise(now, IntentEventType::push_started, magnitude);
-        }
-      } else {
-        above_since = -1.0;
-      }
-    } else {
-      if (magnitude < (1.0 - d.hysteresis) * threshold) {
-        if (below_since < 0.0) below_since = now;
-        if (now - below_since >= d.off_debounce - 1e-9) {
-          pushing = false;
-          above_since = -1.0;
-          raise(now, IntentEventType::push_ended, magnitude);
-        }
-      } else {
-        below_since = -1.0;
-      }
+  if (!pushing) {
+    if (!(magnitude > threshold)) {
+      above_since = -1.0;
+      return;
     }
-  }
-
-  // --- personalisation: noise floor at rest, push level while pushing -----------------------------
-  if (ready && profile.adapt && dt > 0.0) {
-    const AdaptationConfig& a = cfg.adaptation;
-    if (pushing) {
-      // A warm knee outranks personalisation (finding 6 over 7): the push level relaxes to at most
-      // the reference, giving back the gain a hard push took, so the walk takes a lighter push.
-      // Learning the hard push would lower the gain and the same walk would load the knee more.
-      const double learned = thermal.state() == ThermalState::normal ? magnitude : std::min(magnitude, a.reference_force);
-      push_level += ema_alpha(dt, a.time_constant) * (learned - push_level);
-    } else if (magnitude < (1.0 - d.hysteresis) * threshold) {
-      noise_floor += ema_alpha(dt, a.noise_time_constant) * (magnitude - noise_floor);
+    if (above_since < 0.0) above_since = now;
+    if (now - above_since >= d.on_debounce - 1e-9) {
+      pushing = true;
+      below_since = -1.0;
+      raise(now, IntentEventType::push_started, magnitude);
     }
-    const double k_alpha = ema_alpha(dt, a.time_constant);
-    threshold += k_alpha * (threshold_target() - threshold);
-    gain_scale = personal_gain_target();
+    return;
   }
-  if (pushing && ready && dt > 0.0) pushing_seconds += dt;
+  if (!(magnitude < (1.0 - d.hysteresis) * threshold)) {
+    below_since = -1.0;
+    return;
+  }
+  if (below_since < 0.0) below_since = now;
+  if (now - below_since >= d.off_debounce - 1e-9) {
+    pushing = false;
+    above_since = -1.0;
+    raise(now, IntentEventType::push_ended, magnitude);
+  }
+}
 
-  // --- the twist ---------------------------------------------------------------------------------
+// Personalisation: the noise floor at rest and the push level while pushing set the threshold
+// and the gain.
+void IntentEstimator::Impl::personalise(double dt, double magnitude) noexcept {
+  const AdaptationConfig& a = cfg.adaptation;
+  if (pushing) {
+    // A warm knee outranks personalisation (finding 6 over 7): the push level relaxes to at most
+    // the reference, giving back the gain a hard push took, so the walk takes a lighter push.
+    // Learning the hard push would lower the gain and the same walk would load the knee more.
+    const double learned = thermal.state() == ThermalState::normal ? magnitude : std::min(magnitude, a.reference_force);
+    push_level += ema_alpha(dt, a.time_constant) * (learned - push_level);
+  } else if (magnitude < (1.0 - cfg.detection.hysteresis) * threshold) {
+    noise_floor += ema_alpha(dt, a.noise_time_constant) * (magnitude - noise_floor);
+  }
+  threshold += ema_alpha(dt, a.time_constant) * (threshold_target() - threshold);
+  gain_scale = personal_gain_target();
+}
+
+// The patient's mapping (section 5): the push in the person's frame (reversed for the front
+// shoulders), the dead band, backward and east/west options, gains; scaled to the limits
+// keeping the direction.
+Twist2 IntentEstimator::Impl::twist(const Vec2& force) const noexcept {
+  const DetectionConfig& d = cfg.detection;
   const double o = profile.reversed ? -1.0 : 1.0;
   const auto dead = [&](double v) { return v > d.deadband ? v - d.deadband : (v < -d.deadband ? v + d.deadband : 0.0); };
   double f_forward = dead(o * force.x);  // person frame: forward
@@ -439,21 +454,53 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   } else {
     u.vy = o * profile.speed_gain * g * f_left;
   }
-  // Scale to the limits, keeping the direction.
   const double sp = u.speed();
   double scale = 1.0;
   if (sp > cfg.limits.max_speed) scale = std::min(scale, cfg.limits.max_speed / sp);
   if (std::fabs(u.omega) > cfg.limits.max_omega) scale = std::min(scale, cfg.limits.max_omega / std::fabs(u.omega));
-  u = Twist2{u.vx * scale, u.vy * scale, u.omega * scale};
+  return Twist2{u.vx * scale, u.vy * scale, u.omega * scale};
+}
 
-  // --- confidence: strength over the threshold and agreement of the forward joints -------------
-  double conf = ready ? std::clamp((magnitude - (1.0 - d.hysteresis) * threshold) / std::max(threshold, 1e-6), 0.0, 1.0) : 0.0;
-  if (forward_inputs >= 2 && fwd_abs > 1e-9) {
-    const double agreement = 1.0 - std::clamp((fwd_max - fwd_min) / (fwd_abs + 1.0), 0.0, 1.0);
+// Strength over the threshold, weighed by the agreement of the forward joints.
+double IntentEstimator::Impl::confidence(const PushEstimate& e, bool ready) const noexcept {
+  const double h = cfg.detection.hysteresis;
+  double conf = ready ? std::clamp((e.magnitude - (1.0 - h) * threshold) / std::max(threshold, 1e-6), 0.0, 1.0) : 0.0;
+  if (e.forward_inputs >= 2 && e.forward_abs > 1e-9) {
+    const double agreement = 1.0 - std::clamp((e.forward_max - e.forward_min) / (e.forward_abs + 1.0), 0.0, 1.0);
     conf *= 0.5 + 0.5 * agreement;
   }
+  return conf;
+}
 
-  // --- status and output ---------------------------------------------------------------------------
+IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, const ContactSensors& cs) noexcept {
+  IntentOutput out;
+  current = &out;
+  out.threshold = threshold;
+  if (!inputs_valid(now, js, out)) {
+    current = nullptr;
+    return out;
+  }
+  const double dt = std::isfinite(last_now) ? now - last_now : cfg.sample_period;
+  last_now = now;
+
+  touch.update(now, cs, *this);
+  thermal.update(now, dt, js, *this);
+  JointArray load{}, theta_raw{};
+  joint_loads(dt, js, load, theta_raw);
+  calibrate(now, js, load, theta_raw);
+  const PushEstimate push = estimate_push(js, load, theta_raw, out);
+  out.push_force = push.force;
+  out.push_magnitude = push.magnitude;
+  if (push.pose_moved && !pose_warned) {
+    pose_warned = true;
+    raise(now, IntentEventType::recalibration_needed, 0.0);
+  }
+  const bool ready = have_holding && !calibrating && !push.pose_moved;
+  if (ready) detect(now, push.magnitude);
+  if (ready && profile.adapt && dt > 0.0) personalise(dt, push.magnitude);
+  if (pushing && ready && dt > 0.0) pushing_seconds += dt;
+  const Twist2 u = twist(push.force);
+
   out.pushing = pushing && ready;
   out.locked = touch.locked();
   out.bumper_pressed = touch.bumper_pressed();
@@ -462,18 +509,16 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   out.thermal = thermal.state();
   out.knee_temperature = thermal.temperature();
   out.ask_less_load = thermal.ask_less_load();
-  out.confidence = conf;
+  out.confidence = confidence(push, ready);
   out.threshold = threshold;
-  bool move = false;
   if (out.locked) {
     out.status = Status::locked;
-  } else if (!ready || !out.pushing || (u.is_zero())) {
+  } else if (!out.pushing || u.is_zero()) {
     out.status = Status::idle;
   } else {
-    move = true;
     out.status = Status::ok;
+    out.u_h = u;
   }
-  out.u_h = move ? u : Twist2{};
   current = nullptr;
   return out;
 }
