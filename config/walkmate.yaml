@@ -98,6 +98,11 @@ clearance:
   field_max_distance_m: 2
   # Exact clearance up to this distance (beyond: a lower bound). (m, in (0, 20])
   query_range_m: 1.5
+  # The narrow phase over the cells the distance field picks. fcl: FCL's GJK (libccd), the shell
+  # prism against each cell's column, a contact's depth from the closed form (default,
+  # allocation-free); fcl_epa: FCL's EPA for that depth too (allocates in contact); analytic: the
+  # closed-form polygon to square distance. (fcl | fcl_epa | analytic)
+  clearance_solver: fcl
   # Laser hits closer than this (per axis) to a prior obstacle count as that obstacle, not as an
   # unmapped one (localisation error, walls drawn thinner than they are). (m, in [0, 1])
   unmapped_prior_gap_m: 0.1

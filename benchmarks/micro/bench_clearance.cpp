@@ -1,14 +1,18 @@
 // Clearance queries side by side on the same poses over the Intel lab map (real SLAM map,
 // 579 x 581 cells at 0.05 m, unknown = obstacle): raw FCL (fcl::Convex prism vs a pruned
-// fcl::OcTree of the height band) against walkmate's field-culled analytic exact query, plus
-// the field lookup, the contact test and the swept query.
+// fcl::OcTree of the height band), the step's FCL clearance (the distance field's candidates,
+// FCL's GJK per candidate) and the analytic closed form on the same candidates, plus the field
+// lookup, the contact test and the swept query.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
+#include "clearance/cell_queries.hpp"
 #include "reference/fcl_octree_reference.hpp"
 #include "walkmate/clearance/footprint_clearance.hpp"
 #include "walkmate/clearance/local_clearance_map.hpp"
@@ -24,10 +28,16 @@ struct Setup {
   clearance_detail::FclOctreeReference fcl;
   std::vector<Pose2> poses;   // in free cells, any heading: what the 50 Hz step sees
   std::vector<Vec2> points;   // field lookups
+  std::vector<std::uint8_t> mask;  // the grid's obstacle cells, for the FCL narrow phase
+  std::unique_ptr<clearance_detail::FclNarrowPhase> narrow;
   explicit Setup(bool unknown_is_obstacle = true) {
     ClearanceConfig cfg;
     cfg.unknown_is_obstacle = unknown_is_obstacle;
     ours.configure(grid, footprint, cfg);
+    for (int r = 0; r < grid.height(); ++r)
+      for (int c = 0; c < grid.width(); ++c) mask.push_back(ours.is_obstacle(c, r) ? 1 : 0);
+    narrow = std::make_unique<clearance_detail::FclNarrowPhase>(footprint, grid.resolution(),
+                                                                 cfg.query_range_m + grid.resolution(), false);
     clearance_detail::OctreeBuildOptions o;
     o.vertical_pad_m = 0.0;  // just the band: the usual octree of the base's height
     o.unknown_is_obstacle = unknown_is_obstacle;
@@ -46,6 +56,12 @@ struct Setup {
 const Setup& setup() {
   static const Setup s;
   return s;
+}
+
+// The step's FCL clearance over the prior's cells (what LocalClearanceMap runs over its window).
+ClearanceResult fcl_clearance(const Setup& s, const Pose2& p, clearance_detail::NarrowPhaseCounts* counts = nullptr) {
+  const clearance_detail::CellMask m{s.mask.data(), s.grid.width(), s.grid.height(), s.grid.resolution(), s.grid.map_T_grid()};
+  return clearance_detail::query_clearance_fcl(m, s.ours.field(), s.footprint, *s.narrow, p, s.ours.config().query_range_m, counts);
 }
 // Only occupied cells as obstacles (unknown free): far fewer octree boxes, FCL's best case.
 const Setup& setup_known_only() {
@@ -75,6 +91,52 @@ void BM_WalkmateExactClearance(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WalkmateExactClearance)->Unit(benchmark::kMicrosecond);
+
+void BM_FclClearance(benchmark::State& state) {
+  const Setup& s = setup();
+  std::size_t i = 0;
+  clearance_detail::NarrowPhaseCounts counts;
+  for (auto _ : state) benchmark::DoNotOptimize(fcl_clearance(s, s.poses[i++ % s.poses.size()], &counts));
+  state.counters["fcl_pairs_per_query"] = static_cast<double>(counts.fcl_calls) / static_cast<double>(i);
+  state.counters["contact_depths_per_query"] = static_cast<double>(counts.analytic_depths) / static_cast<double>(i);
+}
+BENCHMARK(BM_FclClearance)->Unit(benchmark::kMicrosecond);
+
+// One prism-cell pair: the narrow phase's GJK (libccd objects on the stack) against
+// fcl::distance() on CollisionObjects (which news libccd's objects and a vector per support call).
+void BM_FclPair_NarrowPhase(benchmark::State& state) {
+  const Setup& s = setup();
+  const clearance_detail::Box cell{0.0, 0.0, 0.05, 0.05};
+  clearance_detail::PairResult pr;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double a = 0.37 * static_cast<double>(i++);
+    benchmark::DoNotOptimize(s.narrow->pair(Pose2{0.5 * std::cos(a), 0.5 * std::sin(a), a}, cell, pr));
+  }
+}
+BENCHMARK(BM_FclPair_NarrowPhase);
+
+void BM_FclPair_FclDistance(benchmark::State& state) {
+  const Setup& s = setup();
+  const auto prism = clearance_detail::make_prism(s.footprint);
+  fcl::Transform3d tf_cell = fcl::Transform3d::Identity();
+  tf_cell.translation() = Eigen::Vector3d(0.025, 0.025, 0.5 * (s.footprint.z_min() + s.footprint.z_max()));
+  const fcl::CollisionObjectd cell(std::make_shared<fcl::Boxd>(0.05, 0.05, 2.0 * s.narrow->column_half_height()), tf_cell);
+  fcl::CollisionObjectd robot(prism, fcl::Transform3d::Identity());
+  fcl::DistanceRequestd request(true, true);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double a = 0.37 * static_cast<double>(i++);
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    tf.translation() = Eigen::Vector3d(0.5 * std::cos(a), 0.5 * std::sin(a), 0.0);
+    robot.setTransform(tf);
+    fcl::DistanceResultd result;
+    fcl::distance(&robot, &cell, request, result);
+    benchmark::DoNotOptimize(result.min_distance);
+  }
+}
+BENCHMARK(BM_FclPair_FclDistance);
 
 void BM_RawFclOctreeCollide(benchmark::State& state) {
   const Setup& s = setup();
@@ -191,6 +253,12 @@ void BM_PerPose_WalkmateExactClearance(benchmark::State& state) {
 }
 BENCHMARK(BM_PerPose_WalkmateExactClearance)->Unit(benchmark::kMillisecond)->Iterations(20);
 
+void BM_PerPose_FclClearance(benchmark::State& state) {
+  const Setup& s = setup();
+  per_pose_stats(state, [&](const Pose2& p) { benchmark::DoNotOptimize(fcl_clearance(s, p)); });
+}
+BENCHMARK(BM_PerPose_FclClearance)->Unit(benchmark::kMillisecond)->Iterations(20);
+
 void BM_KnownOnly_RawFclOctreeDistance(benchmark::State& state) {
   const Setup& s = setup_known_only();
   std::size_t i = 0;
@@ -217,10 +285,12 @@ struct LiveSetup {
   LocalClearanceMap local;
   std::vector<Pose2> poses;
   std::vector<SensorFrame> frames;
-  LiveSetup() {
+  explicit LiveSetup(ClearanceSolver solver = ClearanceSolver::fcl) {
     const Setup& s = setup();
     const SensorLayout layout = pepper_sensor_layout();
-    local.configure(LocalClearanceConfig{}, s.footprint, layout, &s.grid);
+    LocalClearanceConfig cfg;
+    cfg.clearance_solver = solver;
+    local.configure(cfg, s.footprint, layout, &s.grid);
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> range(0.2f, 3.5f);
     for (std::size_t k = 0; k < 256; ++k) {
@@ -268,5 +338,39 @@ void BM_LocalClearanceMapCycle(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LocalClearanceMapCycle)->Unit(benchmark::kMicrosecond);
+
+// The step's query on the live window (prior plus the random laser hits, updated per pose),
+// each clearance() timed alone: median and p99 over 256 poses, per solver.
+void per_pose_live(benchmark::State& state, ClearanceSolver solver) {
+  LiveSetup live(solver);
+  std::vector<double> us(live.poses.size());
+  std::vector<double> medians, p99s;
+  double t = 0.0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < live.poses.size(); ++k) {
+      SensorFrame& f = live.frames[k];
+      t += 0.02;
+      for (auto& l : f.lasers) l.stamp = t;
+      f.sonars[0].stamp = t;
+      live.local.update(t, live.poses[k], f);
+      const auto t0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(live.local.clearance(live.poses[k]));
+      us[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    }
+    std::sort(us.begin(), us.end());
+    medians.push_back(us[us.size() / 2]);
+    p99s.push_back(us[us.size() * 99 / 100]);
+  }
+  std::sort(medians.begin(), medians.end());
+  std::sort(p99s.begin(), p99s.end());
+  state.counters["median_us"] = medians[medians.size() / 2];
+  state.counters["p99_us"] = p99s[p99s.size() / 2];
+}
+void BM_PerPose_LiveWindowClearance_Fcl(benchmark::State& state) { per_pose_live(state, ClearanceSolver::fcl); }
+BENCHMARK(BM_PerPose_LiveWindowClearance_Fcl)->Unit(benchmark::kMillisecond)->Iterations(20);
+void BM_PerPose_LiveWindowClearance_FclEpa(benchmark::State& state) { per_pose_live(state, ClearanceSolver::fcl_epa); }
+BENCHMARK(BM_PerPose_LiveWindowClearance_FclEpa)->Unit(benchmark::kMillisecond)->Iterations(20);
+void BM_PerPose_LiveWindowClearance_Analytic(benchmark::State& state) { per_pose_live(state, ClearanceSolver::analytic); }
+BENCHMARK(BM_PerPose_LiveWindowClearance_Analytic)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace

@@ -19,50 +19,21 @@ int cell_floor(double v, double inv_res) noexcept {
   const double c = std::floor(v * inv_res);
   return static_cast<int>(std::clamp(c, -1e8, 1e8));
 }
-}  // namespace
 
-ClearanceResult query_clearance(const CellMask& m, const DistanceField& field, const Footprint& fp,
-                                const Pose2& map_T_base, double range_m) noexcept {
-  ClearanceResult out;
-  const Pose2 g = grid_T_base_of(m, map_T_base);
-  PlacedPolygon poly;
-  place(fp, g, poly);
-  const double d0 = field.distance(map_T_base.position());
-  const double ub = std::min(d0 + m.resolution, range_m);
-  const double reach = ub + poly.radius;
+// Calls visit(c, r) for the cells of the rows around poly that may lie within bound() + R of the
+// base origin (an annulus, re-read per row as bound() only shrinks), skipping those nearer than
+// the field distance d0, which are free, and none beyond reach. The bounds carry a cell and a
+// relative 1e-9 of slack beyond rounding, so every cell left out is one the caller's circle test
+// would pass over.
+template <class Bound, class Visit>
+void scan_reach(const CellMask& m, const PlacedPolygon& poly, double d0, double reach, Bound&& bound, Visit&& visit) {
   const double inv = 1.0 / m.resolution;
   const int c0 = cell_floor(poly.center.x - reach, inv), c1 = cell_floor(poly.center.x + reach, inv);
   const int r0 = cell_floor(poly.center.y - reach, inv), r1 = cell_floor(poly.center.y + reach, inv);
-  double best = ub;
-  bool found = false;
-  PairResult pr, best_pr;
-  const auto visit = [&](int c, int r) {
-    if (!m.obstacle(c, r)) return;
-    const Box b = m.box(c, r);
-    // Cheap lower bounds first: from the circumscribed circle, then the separating axes.
-    if (box_point_distance(b, poly.center) - poly.radius > best) return;
-    int axis = 0;
-    if (sat_separation(poly, b, axis) > best) return;
-    exact_pair(poly, b, pr);
-    // Only results within ub count: cells beyond it were not all scanned (the box has
-    // radius ub + R), so a farther minimum would not be proven.
-    if (pr.signed_distance <= best && (!found || pr.signed_distance < best)) {
-      best = pr.signed_distance;
-      best_pr = pr;
-      out.cell_col = c;
-      out.cell_row = r;
-      found = true;
-    }
-  };
-  // Each row visits only the cells the circle test above could pass (an annulus): not those
-  // farther than best + R from the origin (best only shrinks), nor those nearer than the field
-  // distance, which are free. The bounds carry a cell and a relative 1e-9 of slack beyond
-  // rounding, so every cell left out is one visit() would pass over: the scan order and the
-  // result are unchanged.
   const double inner = d0 - m.resolution;
   for (int r = r0; r <= r1; ++r) {
     const double dy = std::max({r * m.resolution - poly.center.y, poly.center.y - (r + 1) * m.resolution, 0.0});
-    const double outer = (best + poly.radius) * (1.0 + 1e-9) + 1e-9;
+    const double outer = (bound() + poly.radius) * (1.0 + 1e-9) + 1e-9;
     if (dy > outer) continue;
     const double half = std::sqrt(std::max(outer * outer - dy * dy, 0.0)) * (1.0 + 1e-9) + 1e-9;
     const int ca = std::max(c0, cell_floor(poly.center.x - half, inv) - 1);
@@ -81,17 +52,108 @@ ClearanceResult query_clearance(const CellMask& m, const DistanceField& field, c
       visit(c, r);
     }
   }
-  if (!found) {
+}
+
+// The result of the nearest cell, in the map frame; nothing found: beyond range with the lower bound.
+ClearanceResult clearance_result(const CellMask& m, const PlacedPolygon& poly, double d0, double ub,
+                                 const NearestCell& nearest) noexcept {
+  ClearanceResult out;
+  if (!nearest.found) {
     out.beyond_range = true;
     out.distance = std::max(ub, d0 - poly.radius);
     return out;
   }
-  out.distance = best;
-  out.in_collision = best <= 0.0;
-  out.robot_point = m.map_T_grid.transform(best_pr.on_polygon);
-  out.obstacle_point = m.map_T_grid.transform(best_pr.on_box);
-  out.direction = m.map_T_grid.rotate_vector(best_pr.direction);
+  out.distance = nearest.distance;
+  out.in_collision = nearest.distance <= 0.0;
+  out.robot_point = m.map_T_grid.transform(nearest.pair.on_polygon);
+  out.obstacle_point = m.map_T_grid.transform(nearest.pair.on_box);
+  out.direction = m.map_T_grid.rotate_vector(nearest.pair.direction);
+  out.cell_col = nearest.col;
+  out.cell_row = nearest.row;
   return out;
+}
+}  // namespace
+
+ClearanceResult query_clearance(const CellMask& m, const DistanceField& field, const Footprint& fp,
+                                const Pose2& map_T_base, double range_m) noexcept {
+  const Pose2 g = grid_T_base_of(m, map_T_base);
+  PlacedPolygon poly;
+  place(fp, g, poly);
+  const double d0 = field.distance(map_T_base.position());
+  const double ub = std::min(d0 + m.resolution, range_m);
+  // Only results within ub count: cells beyond it were not all scanned (the box has radius
+  // ub + R), so a farther minimum would not be proven.
+  NearestCell best;
+  best.distance = ub;
+  PairResult pr;
+  scan_reach(m, poly, d0, ub + poly.radius, [&] { return best.distance; }, [&](int c, int r) {
+    if (!m.obstacle(c, r)) return;
+    const Box b = m.box(c, r);
+    // Cheap lower bounds first: from the circumscribed circle, then the separating axes.
+    if (box_point_distance(b, poly.center) - poly.radius > best.distance) return;
+    int axis = 0;
+    if (sat_separation(poly, b, axis) > best.distance) return;
+    exact_pair(poly, b, pr);
+    if (pr.signed_distance <= best.distance && (!best.found || pr.signed_distance < best.distance)) {
+      best.distance = pr.signed_distance;
+      best.pair = pr;
+      best.col = c;
+      best.row = r;
+      best.found = true;
+    }
+  });
+  return clearance_result(m, poly, d0, ub, best);
+}
+
+ClearanceResult query_clearance_fcl(const CellMask& m, const DistanceField& field, const Footprint& fp,
+                                    const FclNarrowPhase& narrow, const Pose2& map_T_base, double range_m,
+                                    NarrowPhaseCounts* counts) noexcept {
+  const Pose2 g = grid_T_base_of(m, map_T_base);
+  PlacedPolygon poly;
+  place(fp, g, poly);
+  const double d0 = field.distance(map_T_base.position());
+  const double ub = std::min(d0 + m.resolution, range_m);
+  NearestCell best;
+  best.distance = ub;  // as query_clearance(): nothing beyond ub is proven
+  // Broad phase: the cells whose lower bound (circumscribed circle, separating axes) is within
+  // the smallest upper bound seen (the distance to a point of the cell; in contact the
+  // separating-axis depth), in a fixed buffer. FCL then runs nearest bound first and stops at
+  // the first bound beyond its best, so it usually sees one to three cells.
+  constexpr int kCapacity = 64;
+  CellCandidate candidates[kCapacity];
+  int n = 0;
+  double bound = ub;
+  const auto run_fcl = [&] {
+    std::sort(candidates, candidates + n,
+              [](const CellCandidate& a, const CellCandidate& b) { return a.lower_bound < b.lower_bound; });
+    narrow.nearest(poly, g, candidates, n, best, counts);
+    bound = std::min(bound, best.distance);
+    n = 0;
+  };
+  scan_reach(m, poly, d0, ub + poly.radius, [&] { return bound; }, [&](int c, int r) {
+    if (!m.obstacle(c, r)) return;
+    const Box b = m.box(c, r);
+    const double circle = box_point_distance(b, poly.center) - poly.radius;
+    if (circle > bound) return;
+    int axis = 0;
+    const double sat = sat_separation(poly, b, axis);
+    if (sat > bound) return;
+    Vec2 unused;
+    const Vec2 inside{std::clamp(poly.center.x, b.x0, b.x1), std::clamp(poly.center.y, b.y0, b.y1)};
+    const double upper = sat <= 0.0 ? sat : point_distance(poly, inside, unused);
+    if (n == kCapacity) {
+      // Keep only the cells still within the bound; when they all are, FCL decides them now.
+      int kept = 0;
+      for (int i = 0; i < n; ++i)
+        if (candidates[i].lower_bound <= bound) candidates[kept++] = candidates[i];
+      n = kept;
+      if (n == kCapacity) run_fcl();
+    }
+    candidates[n++] = CellCandidate{std::max(circle, sat), b, c, r};
+    bound = std::min(bound, upper);
+  });
+  run_fcl();
+  return clearance_result(m, poly, d0, ub, best);
 }
 
 bool query_collision(const CellMask& m, const DistanceField& field, const Footprint& fp,

@@ -6,6 +6,7 @@
 #include "walkmate/clearance/clearance_types.hpp"
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/clearance/footprint.hpp"
+#include "clearance/fcl_narrow_phase.hpp"
 #include "clearance/polygon_box.hpp"
 
 namespace walkmate::clearance_detail {
@@ -30,6 +31,13 @@ struct CellMask {
 /// that distance plus the circumscribed radius are examined; none beyond `range_m`.
 ClearanceResult query_clearance(const CellMask& m, const DistanceField& field, const Footprint& fp,
                                 const Pose2& map_T_base, double range_m) noexcept;
+
+/// The same query with FCL as the narrow phase: the distance field and the cheap bounds pick the
+/// candidate cells, FCL's GJK / EPA (libccd) computes their signed distances. counts (optional)
+/// receives what FCL did.
+ClearanceResult query_clearance_fcl(const CellMask& m, const DistanceField& field, const Footprint& fp,
+                                    const FclNarrowPhase& narrow, const Pose2& map_T_base, double range_m,
+                                    NarrowPhaseCounts* counts = nullptr) noexcept;
 
 /// Exact contact test (touching counts as contact).
 bool query_collision(const CellMask& m, const DistanceField& field, const Footprint& fp,

@@ -34,6 +34,9 @@ void fields(V& v, FootprintConfig& c) {
            "Safety margin added all around the polygon (mitred offset, never smaller than asked).");
 }
 
+inline constexpr schema::Option<ClearanceSolver> kClearanceSolverNames[] = {
+    {"fcl", ClearanceSolver::fcl}, {"fcl_epa", ClearanceSolver::fcl_epa}, {"analytic", ClearanceSolver::analytic}};
+
 template <class V>
 void fields(V& v, LocalClearanceConfig& c) {
   using schema::above;
@@ -49,6 +52,10 @@ void fields(V& v, LocalClearanceConfig& c) {
   v.number("field_max_distance_m", c.field_max_distance_m, above(0.0, 40.0), "m", "Distance field saturation.");
   v.number("query_range_m", c.query_range_m, above(0.0, 20.0), "m",
            "Exact clearance up to this distance (beyond: a lower bound).");
+  v.choice("clearance_solver", c.clearance_solver, kClearanceSolverNames,
+           "The narrow phase over the cells the distance field picks. fcl: FCL's GJK (libccd), the shell prism "
+           "against each cell's column, a contact's depth from the closed form (default, allocation-free); fcl_epa: "
+           "FCL's EPA for that depth too (allocates in contact); analytic: the closed-form polygon to square distance.");
   v.rule(c.query_range_m + 0.3 + c.resolution_m <= 0.5 * c.size_m, "query_range_m", c.query_range_m,
          "must be <= size_m / 2 - 0.3 m - 1 cell");
   v.rule(c.field_max_distance_m > c.query_range_m && c.field_max_distance_m <= c.size_m, "field_max_distance_m",

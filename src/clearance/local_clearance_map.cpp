@@ -79,6 +79,11 @@ void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Foot
   last_sonar_stamp_.assign(static_cast<std::size_t>(kMaxSonars), kNever);
   last_contact_stamp_ = kNever;
   field_.configure_window(n_, n_, res_, config.field_max_distance_m);
+  fcl_.reset();
+  if (config.clearance_solver != ClearanceSolver::analytic) {
+    fcl_ = std::make_shared<const clearance_detail::FclNarrowPhase>(footprint, res_, config.query_range_m + res_,
+                                                                     config.clearance_solver == ClearanceSolver::fcl_epa);
+  }
   prior_window_.assign(cells, 0);
   prior_near_.assign(cells, 0);
   const auto padded = static_cast<std::size_t>(n_ + 2 * kPriorReach);
@@ -443,6 +448,7 @@ ClearanceResult LocalClearanceMap::clearance(const Pose2& map_T_base) const noex
     return r;
   }
   const clearance_detail::CellMask m{mask_.data(), n_, n_, res_, Pose2{origin_.x, origin_.y, 0.0}};
+  if (fcl_) return clearance_detail::query_clearance_fcl(m, field_, footprint_, *fcl_, map_T_base, config_.query_range_m);
   return clearance_detail::query_clearance(m, field_, footprint_, map_T_base, config_.query_range_m);
 }
 

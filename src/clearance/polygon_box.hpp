@@ -1,7 +1,7 @@
 #pragma once
 // Exact planar geometry between the (convex) footprint polygon and axis-aligned obstacle cell
-// squares, in the grid frame. Allocation-free and branch-light: this is what the 50 Hz step
-// runs instead of FCL's GJK/EPA.
+// squares, in the grid frame. Allocation-free and branch-light: the broad phase's bounds, the
+// oracle the FCL narrow phase is tested against, and the depth of a contact FCL's GJK found.
 #include <array>
 #include <cmath>
 

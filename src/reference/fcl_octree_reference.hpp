@@ -8,14 +8,12 @@
 #include <fcl/fcl.h>
 #include <octomap/OcTree.h>
 
+#include "clearance/fcl_prism.hpp"
 #include "walkmate/clearance/clearance_types.hpp"
 #include "walkmate/clearance/footprint.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
 
 namespace walkmate::clearance_detail {
-
-/// The footprint extruded over [z_min, z_max] as an fcl::Convex (2n vertices, n + 2 faces).
-std::shared_ptr<fcl::Convexd> make_prism(const Footprint& fp);
 
 struct OctreeBuildOptions {
   bool unknown_is_obstacle = true;

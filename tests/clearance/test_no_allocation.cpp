@@ -3,10 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <random>
 
+#include <fcl/fcl.h>
+
+#include "clearance/fcl_narrow_phase.hpp"
+#include "clearance/fcl_prism.hpp"
 #include "clearance/map_fixtures.hpp"
 #include "walkmate/clearance/footprint_clearance.hpp"
 #include "walkmate/clearance/local_clearance_map.hpp"
@@ -96,6 +101,46 @@ TEST(NoAllocation, LocalClearanceMapUpdateAndQueriesAllocateNothing) {
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
   EXPECT_GT(local.live_cells(), 0);
+}
+
+// What FCL allocates per prism-cell pair, counted: fcl::distance() news libccd's two objects and
+// fcl::Convex's support search a std::vector per call; EPA's bookkeeping allocates in contact.
+// The step's narrow phase (GJK on stack objects, the support search without a vector) allocates
+// nothing; only the fcl_epa option's contact depth does.
+TEST(NoAllocation, FclNarrowPhaseAllocatesOnlyForEpaWhileFclDistanceAllocatesPerPair) {
+  const Footprint fp;
+  const clearance_detail::FclNarrowPhase gjk(fp, 0.05, 1.55, false), epa(fp, 0.05, 1.55, true);
+  const clearance_detail::Box cell{0.0, 0.0, 0.05, 0.05};
+  const Pose2 apart{0.6, 0.2, 0.3}, touching{0.1, 0.05, 0.3};
+  const auto count = [](auto&& f) {
+    const long before = g_allocations.load();
+    f();
+    return g_allocations.load() - before;
+  };
+  clearance_detail::PairResult pr;
+  EXPECT_EQ(count([&] { gjk.pair(apart, cell, pr); }), 0);
+  EXPECT_EQ(count([&] { gjk.pair(touching, cell, pr); }), 0);
+  EXPECT_EQ(count([&] { epa.pair(apart, cell, pr); }), 0);
+  const long epa_contact = count([&] { epa.pair(touching, cell, pr); });
+  EXPECT_GT(epa_contact, 0);
+
+  fcl::Transform3d tf_robot = fcl::Transform3d::Identity();
+  tf_robot.linear() = Eigen::AngleAxisd(apart.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  tf_robot.translation() = Eigen::Vector3d(apart.x, apart.y, 0.0);
+  fcl::Transform3d tf_cell = fcl::Transform3d::Identity();
+  tf_cell.translation() = Eigen::Vector3d(0.025, 0.025, 0.2);
+  const fcl::CollisionObjectd robot(clearance_detail::make_prism(fp), tf_robot);
+  const fcl::CollisionObjectd column(std::make_shared<fcl::Boxd>(0.05, 0.05, 2.0 * gjk.column_half_height()), tf_cell);
+  fcl::DistanceRequestd request(true, true);
+  fcl::DistanceResultd result;
+  fcl::distance(&robot, &column, request, result);  // first call: FCL's static function tables
+  const long fcl_distance = count([&] {
+    fcl::DistanceResultd r;
+    fcl::distance(&robot, &column, request, r);
+  });
+  EXPECT_GE(fcl_distance, 2);
+  std::printf("allocations per pair: fcl::distance %ld (separated), EPA in contact %ld, the step's GJK 0\n", fcl_distance,
+              epa_contact);
 }
 
 }  // namespace

@@ -8,6 +8,17 @@ namespace walkmate {
 /// Which frame a planar direction is given in.
 enum class DirectionFrame { base, map };
 
+/// Who computes the exact footprint clearance over the cells the distance field picks.
+enum class ClearanceSolver {
+  /// FCL's GJK (libccd), the shell prism against each candidate cell's column: contact or
+  /// distance and witnesses; a contact's depth from the closed form (allocation-free).
+  fcl,
+  /// As fcl, with FCL's EPA for a contact's depth: allocates in contact (about 100 per cell).
+  fcl_epa,
+  /// walkmate's closed-form convex polygon to square distance (the test oracle).
+  analytic,
+};
+
 /// Exact distance from the footprint at a pose to the nearest obstacle cell square.
 struct ClearanceResult {
   /// Signed distance (m): > 0 separation; <= 0 in contact, minus the deepest penetration depth

@@ -9,6 +9,7 @@
 // the one it now stands for is simply empty. Hits decay after hit_lifetime_s; a laser beam that
 // passes through a cell erases its live hit (a person who walked away leaves it clear).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@
 
 namespace walkmate {
 
+namespace clearance_detail {
+class FclNarrowPhase;  // internal: FCL's objects for the footprint (src/clearance/fcl_narrow_phase.hpp)
+}
+
 struct LocalClearanceConfig {
   double size_m = 6.0;           ///< window side (m), default 6; centred on the robot
   double resolution_m = 0.05;    ///< cell size (m), default 0.05 (the maps' resolution)
@@ -33,6 +38,8 @@ struct LocalClearanceConfig {
   bool unknown_is_obstacle = true; ///< unknown prior cells (and outside the prior) block, default true
   double field_max_distance_m = 2.0; ///< distance field saturation (m), default 2
   double query_range_m = 1.5;    ///< exact clearance range (m), default 1.5 (beyond: lower bound)
+  /// The narrow phase of clearance(), default fcl (FCL's GJK; see ClearanceSolver).
+  ClearanceSolver clearance_solver = ClearanceSolver::fcl;
   /// Laser hits closer than this (per axis) to a prior obstacle count as that obstacle, not as
   /// an unmapped one (localisation error, walls drawn thinner than they are), default 0.1 m.
   double unmapped_prior_gap_m = 0.1;
@@ -154,6 +161,8 @@ class LocalClearanceMap {
   std::vector<double> last_laser_stamp_, last_sonar_stamp_;
   double last_contact_stamp_ = 0.0;
   DistanceField field_;
+  // Made at configure() when clearance_solver is fcl; immutable after, so copies may share it.
+  std::shared_ptr<const clearance_detail::FclNarrowPhase> fcl_;
 };
 
 }  // namespace walkmate
