@@ -16,9 +16,9 @@ using BoxGjk = fcl::detail::GJKInitializer<double, fcl::Boxd>;
 
 // FCL's support function of an fcl::Convex (GJKInitializer<Convex>: supportConvex) with its
 // vertex search written out: fcl::Convex::findExtremeVertex allocates a std::vector per call
-// (about 90 per clearance query). The same linear scan FCL runs below 33 vertices (first
-// strict maximum), the same rotations, so the same vertex; above, FCL walks the edges to an
-// equally extreme one.
+// (fcl::distance() allocates 8 times for a separated pair, measured). The same linear scan FCL
+// runs below 33 vertices (first strict maximum), the same rotations, so the same vertex; above,
+// FCL walks the edges to an equally extreme one.
 void support_prism(const void* obj, const ccd_vec3_t* direction, ccd_vec3_t* out) {
   const auto* c = static_cast<const fcl::detail::ccd_convex_t<double>*>(obj);
   ccd_vec3_t dir;
