@@ -10,6 +10,7 @@
 
 #include "planning/corridor_builder.hpp"
 #include "planning/goal_selection.hpp"
+#include "planning/replan_policy.hpp"
 #include "planning/triple_buffer.hpp"
 #include "walkmate/planning/path_planner.hpp"
 
@@ -429,46 +430,32 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
   const double push = norm(req.intent_velocity);
   if (!route_mode && push < config.min_intent_speed && current.size == 0) return;  // nobody pushes
 
-  // 3. Does the current corridor still serve?
-  bool replan = current.size == 0 || route_changed;
-  bool invalid = false, intent_turned = false;
-  if (!replan && map_changed && touches) {
-    invalid = !planner.path_valid(current_path);
-    replan = true;
-  }
+  // 3. Does the current corridor still serve? (replan_policy.hpp)
+  ReplanFacts facts;
+  facts.route_mode = route_mode;
+  facts.has_corridor = current.size != 0;
+  facts.route_changed = route_changed;
+  facts.map_changed = map_changed;
+  facts.map_touches = map_changed && touches;
+  facts.live_touches = live_touches;
+  facts.push_mps = push;
+  facts.failed_recently = failed_recently();
   CorridorProjection pr;
-  if (!replan && project(current, base, pr)) {
-    if (std::fabs(pr.lateral) > config.max_deviation) replan = true;
-    if (current.length - pr.s < config.replan_before_end &&
-        !(current.goal_is_final && norm(current.goal.position() - base) <= config.route_reached_radius))
-      replan = true;
-    if (!route_mode && push >= config.min_intent_speed) {
-      const Vec2 along = normalized(carrot(current, pr).position() - base);
-      const double angle = std::acos(std::clamp(dot(along, req.intent_velocity / push), -1.0, 1.0));
-      if (squared_norm(along) > 0.0 && angle > config.intent_turn_threshold) intent_turned = replan = true;
+  if (facts.has_corridor && project(current, base, pr)) {
+    facts.projected = true;
+    facts.lateral_m = pr.lateral;
+    facts.left_m = current.length - pr.s;
+    facts.at_final_goal = current.goal_is_final && norm(current.goal.position() - base) <= config.route_reached_radius;
+    const Vec2 along = normalized(carrot(current, pr).position() - base);
+    if (push > 0.0 && squared_norm(along) > 0.0) {
+      facts.push_turn_rad = std::acos(std::clamp(dot(along, req.intent_velocity / push), -1.0, 1.0));
     }
   }
-  // Live obstacles changed across the tube: an invalidated corridor is replaced; a valid one only
-  // by a clearly shorter path (an obstacle went away), so flickering hits do not flip the route.
-  bool live_only = false;
-  double left = current.length;
-  if (!replan && live_touches) {
-    invalid = !planner.path_valid(current_path);
-    replan = true;
-    live_only = !invalid;
-    if (project(current, base, pr)) left = current.length - pr.s;
-  }
-  if (current.size == 0 && !route_changed && !map_changed && !live_touches) {
-    // After a failure, retry at most every 0.25 s unless something changed.
-    if (failed_recently()) return;
-  }
-  if (!replan) return;
-  if (!route_mode && push < config.min_intent_speed) {
-    // Nobody pushes: no direction to plan for. An invalidated corridor is withdrawn.
-    if (invalid)
-      publish(owner, Status::idle, nullptr, req.map_T_base, false);
-    return;
-  }
+  const ReplanDecision decision = decide_replan(facts, config, [&] { return planner.path_valid(current_path); });
+  if (decision.action == ReplanAction::withdraw) publish(owner, Status::idle, nullptr, req.map_T_base, false);
+  if (decision.action != ReplanAction::plan) return;
+  const bool invalid = decision.invalid, intent_turned = decision.intent_turned, live_only = decision.live_only;
+  const double left = facts.projected ? facts.left_m : current.length;
 
   // 4. Plan.
   PlannedPath path;
