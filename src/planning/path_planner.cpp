@@ -62,6 +62,21 @@ struct PathPlanner::Impl {
   bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses, Clock::time_point deadline) const;
   void pull_taut(std::vector<Pose2>& poses, Clock::time_point deadline) const;
   bool band_may_shorten(const Pose2& start, const Pose2& goal, double route_length) const;
+
+  // The route sources plan() tries, cheapest first (kRouteSources): each finds a route or
+  // reports none, as OMPL's planners do; plan() then shortens the route and sets its yaw.
+  struct RouteQuery {
+    Pose2 start, goal;
+    ob::GoalPtr goals;                    // every goal heading that fits
+    Clock::time_point shorten_deadline;   // the first half of the budget
+    Clock::time_point deadline;           // the whole budget
+  };
+  enum class RouteFound : std::uint8_t { exact_solution, no_solution };
+  RouteFound straight_route(const RouteQuery& q, std::vector<Pose2>& poses, PathSource& source) const;
+  RouteFound coarse_grid_route(const RouteQuery& q, std::vector<Pose2>& poses, PathSource& source) const;
+  RouteFound fine_grid_route(const RouteQuery& q, std::vector<Pose2>& poses, PathSource& source) const;
+  RouteFound band_grid_route(const RouteQuery& q, std::vector<Pose2>& poses, PathSource& source) const;
+  RouteFound sampling_route(const RouteQuery& q, std::vector<Pose2>& poses, PathSource& source) const;
 };
 
 namespace {
@@ -512,84 +527,112 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     out.status = Status::planning_goal_invalid;
     return finish(out);
   }
-  // Trivial case: a straight motion to the goal is valid.
   Pose2 goal_fit = goal;
   {
     const auto* g0 = goals->getState(0)->as<ob::SE2StateSpace::StateType>();
     goal_fit.yaw = g0->getYaw();
   }
-  if (m.motion_valid(start, goal_fit)) {
-    out.status = Status::ok;
-    out.source = PathSource::straight;
-    out.poses = {start, goal_fit};
-    m.yaw_along_path(out.poses);
-    return finish(out);
-  }
-
-  const Clock::time_point deadline =
-      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m.config.time_budget));
-  // Shortening starts only in the first half of the budget: its calls run to completion, and the
-  // yaw pass and clearance measurement still follow.
-  const Clock::time_point shorten_deadline =
-      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(0.5 * m.config.time_budget));
-  std::vector<Pose2> poses;
-  // Warm starts: the coarse route, else the fine grid's, else the band's (they fix the homotopy
-  // class, which RRTConnect leaves to chance).
-  const auto done = [&](PathSource source) -> PlannedPath {
-    m.shorten(poses, goals, shorten_deadline);
+  const auto at = [&](double share) {
+    return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share * m.config.time_budget));
+  };
+  // Shortening a grid route starts only in the first half of the budget: its calls run to
+  // completion, and the yaw pass and clearance measurement still follow.
+  const Impl::RouteQuery query{start, goal_fit, goals, at(0.5), at(1.0)};
+  enum class Shortening : std::uint8_t { none, first_half, whole_budget };
+  struct RouteSource {
+    Impl::RouteFound (Impl::*find)(const Impl::RouteQuery&, std::vector<Pose2>&, PathSource&) const;
+    Shortening shortening;
+  };
+  static constexpr RouteSource kRouteSources[] = {
+      {&Impl::straight_route, Shortening::none},
+      {&Impl::coarse_grid_route, Shortening::first_half},
+      {&Impl::fine_grid_route, Shortening::first_half},
+      {&Impl::band_grid_route, Shortening::first_half},
+      {&Impl::sampling_route, Shortening::whole_budget},
+  };
+  for (const RouteSource& route : kRouteSources) {
+    std::vector<Pose2> poses;
+    PathSource source = PathSource::none;
+    if ((m.*route.find)(query, poses, source) != Impl::RouteFound::exact_solution) continue;
+    out.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (route.shortening != Shortening::none) {
+      m.shorten(poses, goals, route.shortening == Shortening::first_half ? query.shorten_deadline : query.deadline);
+    }
     m.yaw_along_path(poses);
     out.status = Status::ok;
     out.source = source;
     out.poses = std::move(poses);
-    out.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
     return finish(out);
-  };
-  if (m.coarse && m.grid_route(*m.coarse, start, goal_fit, poses)) return done(PathSource::coarse_grid);
-  if (m.grid_search && m.grid_route(*m.grid_search, start, goal_fit, poses)) {
-    // The disc-clear cells miss passages the footprint only fits through turned along them (a
-    // chair left in a corridor leaves less than the disc's width beside it): a route much longer
-    // than the straight distance may be a detour round the building, so the band's is tried too.
-    const double direct = norm(goal_fit.position() - start.position());
-    std::vector<Pose2> band;
-    if (planar_length(poses) > 1.5 * direct + 1.0 && m.band_may_shorten(start, goal_fit, planar_length(poses)) &&
-        m.band_route(start, goal_fit, band, shorten_deadline) && planar_length(band) < planar_length(poses)) {
-      poses = std::move(band);
-      return done(PathSource::band_grid);
-    }
-    return done(PathSource::grid);
   }
-  if (m.band_route(start, goal_fit, poses, shorten_deadline)) return done(PathSource::band_grid);
+  return finish(out);
+}
 
-  auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);
-  ob::ScopedState<ob::SE2StateSpace> ss(m.space);
-  set_state(ss.get(), start);
+PathPlanner::Impl::RouteFound PathPlanner::Impl::straight_route(const RouteQuery& q, std::vector<Pose2>& poses,
+                                                                PathSource& source) const {
+  if (!motion_valid(q.start, q.goal)) return RouteFound::no_solution;
+  poses = {q.start, q.goal};
+  source = PathSource::straight;
+  return RouteFound::exact_solution;
+}
+
+// Warm starts: the coarse route, else the fine grid's, else the band's (they fix the homotopy
+// class, which RRTConnect leaves to chance).
+PathPlanner::Impl::RouteFound PathPlanner::Impl::coarse_grid_route(const RouteQuery& q, std::vector<Pose2>& poses,
+                                                                   PathSource& source) const {
+  if (!coarse || !grid_route(*coarse, q.start, q.goal, poses)) return RouteFound::no_solution;
+  source = PathSource::coarse_grid;
+  return RouteFound::exact_solution;
+}
+
+PathPlanner::Impl::RouteFound PathPlanner::Impl::fine_grid_route(const RouteQuery& q, std::vector<Pose2>& poses,
+                                                                 PathSource& source) const {
+  if (!grid_search || !grid_route(*grid_search, q.start, q.goal, poses)) return RouteFound::no_solution;
+  source = PathSource::grid;
+  // The disc-clear cells miss passages the footprint only fits through turned along them (a
+  // chair left in a corridor leaves less than the disc's width beside it): a route much longer
+  // than the straight distance may be a detour round the building, so the band's is tried too.
+  const double direct = norm(q.goal.position() - q.start.position());
+  const double length = planar_length(poses);
+  std::vector<Pose2> band;
+  if (length > 1.5 * direct + 1.0 && band_may_shorten(q.start, q.goal, length) &&
+      band_route(q.start, q.goal, band, q.shorten_deadline) && planar_length(band) < length) {
+    poses = std::move(band);
+    source = PathSource::band_grid;
+  }
+  return RouteFound::exact_solution;
+}
+
+PathPlanner::Impl::RouteFound PathPlanner::Impl::band_grid_route(const RouteQuery& q, std::vector<Pose2>& poses,
+                                                                 PathSource& source) const {
+  if (!band_route(q.start, q.goal, poses, q.shorten_deadline)) return RouteFound::no_solution;
+  source = PathSource::band_grid;
+  return RouteFound::exact_solution;
+}
+
+// RRTConnect returns at its first solution, leaving the rest of the budget to shortcutting;
+// Informed RRT* spends 80 % of it improving, then shortcuts.
+PathPlanner::Impl::RouteFound PathPlanner::Impl::sampling_route(const RouteQuery& q, std::vector<Pose2>& poses,
+                                                                PathSource& source) const {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::SE2StateSpace> ss(space);
+  set_state(ss.get(), q.start);
   pdef->addStartState(ss);
-  pdef->setGoal(goals);
-  pdef->setOptimizationObjective(m.objective);
-  m.planner->clear();
-  m.planner->setProblemDefinition(pdef);
-  if (!m.planner->isSetup()) m.planner->setup();
-
-  // RRTConnect returns at its first solution, leaving the rest of the budget to shortcutting;
-  // Informed RRT* spends 80 % of it improving, then shortcuts.
+  pdef->setGoal(q.goals);
+  pdef->setOptimizationObjective(objective);
+  planner->clear();
+  planner->setProblemDefinition(pdef);
+  if (!planner->isSetup()) planner->setup();
   const Clock::time_point now = Clock::now();
-  const double left = std::chrono::duration<double>(deadline - now).count();
-  const double solve_share = m.config.planner == PlannerKind::informed_rrt_star ? 0.8 : 0.7;
+  const double left = std::chrono::duration<double>(q.deadline - now).count();
+  const double solve_share = config.planner == PlannerKind::informed_rrt_star ? 0.8 : 0.7;
   const Clock::time_point solve_deadline =
       now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, left) * solve_share));
   const ob::PlannerTerminationCondition solve_ptc([&] { return Clock::now() >= solve_deadline; });
-  const ob::PlannerStatus st = m.planner->solve(solve_ptc);
-  out.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (st == ob::PlannerStatus::EXACT_SOLUTION) {
-    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    for (unsigned int i = 0; i < path->getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path->getState(i)));
-    m.shorten(poses, goals, deadline);
-    m.yaw_along_path(poses);
-    out.status = Status::ok;
-    out.source = PathSource::sampling;
-    out.poses = std::move(poses);
-  }
-  return finish(out);
+  if (planner->solve(solve_ptc) != ob::PlannerStatus::EXACT_SOLUTION) return RouteFound::no_solution;
+  const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  for (unsigned int i = 0; i < path->getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path->getState(i)));
+  source = PathSource::sampling;
+  return RouteFound::exact_solution;
 }
 
 bool PathPlanner::valid(const Pose2& pose) const noexcept { return impl_->si && impl_->fv.valid(pose); }

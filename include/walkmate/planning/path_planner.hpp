@@ -33,7 +33,7 @@ struct PlannedPath {
   double length = 0.0;          ///< planar length (m)
   double min_clearance = 0.0;   ///< lower bound of the footprint's clearance along the path (m)
   double planning_time = 0.0;   ///< wall-clock time of the call (s)
-  double solve_time = 0.0;      ///< of which until the OMPL planner returned (s)
+  double solve_time = 0.0;      ///< of which until a route source found the route, before shortening (s)
   PathSource source = PathSource::none;  ///< which stage produced the path
   bool start_invalid = false;   ///< the start pose itself violates the margin
 };
