@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 
+#include "planning/bit_lines.hpp"
 #include "planning/open_list.hpp"
 
 namespace walkmate {
@@ -28,6 +29,7 @@ struct Classification {
   std::vector<std::uint8_t> mask;
   std::vector<float> distance;
   std::vector<int> components;
+  std::vector<std::uint64_t> row_bits, col_bits;
   std::size_t traversable_count = 0;
 };
 class Classifications {
@@ -85,28 +87,32 @@ GridSearch::GridSearch(const OccupancyGrid& grid, const DistanceField& field, do
   const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   // Scratch for search(), allocated here so no query pays for touching the whole map.
   g_.assign(n, 0.0), parent_.assign(n, -1), stamp_.assign(n, 0u);
+  row_words_ = planning_detail::line_words(width_), col_words_ = planning_detail::line_words(height_);
   Classifications& made = Classifications::instance();
   if (const std::shared_ptr<const Classification> c = made.find(grid, field, required_distance)) {
     mask_ = c->mask, distance_ = c->distance, components_ = c->components;
+    row_bits_ = c->row_bits, col_bits_ = c->col_bits;
     traversable_count_ = c->traversable_count;
-    pad_mask();
     return;
   }
   classify(field);
-  pad_mask();
-  made.store(grid, field, required_distance, Classification{mask_, distance_, components_, traversable_count_});
+  build_lines();
+  made.store(grid, field, required_distance,
+             Classification{mask_, distance_, components_, row_bits_, col_bits_, traversable_count_});
 }
 
-void GridSearch::pad_mask() {
-  const auto stride = static_cast<std::size_t>(width_ + 2);
-  padded_.assign(stride * static_cast<std::size_t>(height_ + 2), 0);
-  for (int r = 0; r < height_; ++r)
-    std::copy_n(mask_.data() + index(0, r), width_, padded_.data() + static_cast<std::size_t>(r + 1) * stride + 1);
+void GridSearch::build_lines() {
+  row_bits_.assign(row_words_ * static_cast<std::size_t>(height_ + 2), 0u);
+  col_bits_.assign(col_words_ * static_cast<std::size_t>(width_ + 2), 0u);
+  for (std::size_t i = 0; i < mask_.size(); ++i)
+    if (mask_[i] != 0) set_mask(i, 1);
 }
 
 void GridSearch::set_mask(std::size_t i, std::uint8_t v) noexcept {
   mask_[i] = v;
-  padded_[(i / static_cast<std::size_t>(width_) + 1) * static_cast<std::size_t>(width_ + 2) + i % static_cast<std::size_t>(width_) + 1] = v;
+  const int c = col_of(i), r = row_of(i);
+  planning_detail::set_line_bit(row_bits_.data() + static_cast<std::size_t>(r + 1) * row_words_, c, v != 0);
+  planning_detail::set_line_bit(col_bits_.data() + static_cast<std::size_t>(c + 1) * col_words_, r, v != 0);
 }
 
 void GridSearch::classify(const DistanceField& field) {

@@ -4,16 +4,62 @@
 // and forced-neighbour rules are those of that variant as used by PathFinding.js
 // (JPFMoveDiagonallyIfNoObstacles). The planner calls it for every grid route: a 30 m route
 // through a building cost A* 10-20 ms of heap traffic; jumping along rows, columns and
-// diagonals pushes only the cells where the route may turn.
+// diagonals pushes only the cells where the route may turn. The straight scans (a diagonal
+// jump makes two per step) read the mask as bits, 64 cells at a time, as in Harabor's
+// block-based JPS (Harabor & Grastien, "Improving Jump Point Search", ICAPS 2014); they stop
+// at the same cells as the paper's cell-by-cell scans, so the paths are the same.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
+#include "planning/bit_lines.hpp"
 #include "planning/open_list.hpp"
 #include "walkmate/planning/grid_search.hpp"
 
 namespace walkmate {
+namespace {
+
+using planning_detail::line_bit;
+using planning_detail::line_window;
+
+// No cell: the goal's position on a line it is not on, and a scan that found nothing. Far
+// enough below every position (>= -kLinePad) that x - kNoCell never wraps.
+constexpr int kNoCell = std::numeric_limits<int>::min() / 2;
+
+// A straight scan along `line` (a row or a column of the traversable bits) from position x
+// upwards, 64 cells per step, between its neighbouring lines a and b: the first cell that is
+// untraversable, the goal, or has a forced neighbour (a side cell traversable whose predecessor
+// along the scan is not). That cell if traversable, else kNoCell. The border lines stop it.
+int scan_forward(const std::uint64_t* line, const std::uint64_t* a, const std::uint64_t* b, int x, int goal) {
+  for (;; x += 64) {
+    const std::uint64_t sa = line_window(a, x), sb = line_window(b, x);
+    std::uint64_t stops = ~line_window(line, x) | (sa & ~line_window(a, x - 1)) | (sb & ~line_window(b, x - 1));
+    const auto to_goal = static_cast<unsigned>(goal - x);
+    if (to_goal < 64u) stops |= std::uint64_t{1} << to_goal;
+    if (stops != 0u) {
+      x += __builtin_ctzll(stops);
+      return line_bit(line, x) ? x : kNoCell;
+    }
+  }
+}
+
+// The same scan from position x downwards (the predecessor of a cell is the one above it).
+int scan_backward(const std::uint64_t* line, const std::uint64_t* a, const std::uint64_t* b, int x, int goal) {
+  for (;; x -= 64) {
+    const int lo = x - 63;  // window bit k is cell lo + k, bit 63 is x
+    const std::uint64_t sa = line_window(a, lo), sb = line_window(b, lo);
+    std::uint64_t stops = ~line_window(line, lo) | (sa & ~line_window(a, lo + 1)) | (sb & ~line_window(b, lo + 1));
+    const auto to_goal = static_cast<unsigned>(goal - lo);
+    if (to_goal < 64u) stops |= std::uint64_t{1} << to_goal;
+    if (stops != 0u) {
+      x = lo + 63 - __builtin_clzll(stops);
+      return line_bit(line, x) ? x : kNoCell;
+    }
+  }
+}
+
+}  // namespace
 
 GridPath GridSearch::jump_point_search(Vec2 start, Vec2 goal) const {
   GridPath out;
@@ -26,39 +72,36 @@ GridPath GridSearch::jump_point_search(Vec2 start, Vec2 goal) const {
     const double dx = std::abs(dc), dy = std::abs(dr);
     return res * (std::max(dx, dy) + (diagonal - 1.0) * std::min(dx, dy));
   };
-  // traversable(c, r), for -1 <= c <= width and -1 <= r <= height (the padded mask's border):
-  // every scan stops at the first untraversable cell, and looks one cell aside.
-  const std::uint8_t* inner = padded_.data() + (width_ + 2) + 1;
-  const std::ptrdiff_t stride = width_ + 2;
-  const auto open = [inner, stride](int c, int r) { return inner[r * stride + c] != 0; };
-
-  // Whether a straight scan from (c, r) (inclusive) along (dc, dr) meets the goal or a cell
-  // with a forced neighbour. Only asked by the diagonal scan: its position is not needed.
-  const auto straight_finds = [&](int c, int r, int dc, int dr) {
-    for (;; c += dc, r += dr) {
-      if (!open(c, r)) return false;
-      if (c == gc && r == gr) return true;
-      if (dc != 0) {
-        if ((open(c, r - 1) && !open(c - dc, r - 1)) || (open(c, r + 1) && !open(c - dc, r + 1))) return true;
-      } else {
-        if ((open(c - 1, r) && !open(c - 1, r - dr)) || (open(c + 1, r) && !open(c + 1, r - dr))) return true;
-      }
-    }
+  // traversable(c, r), for -1 <= c <= width and -1 <= r <= height (the border lines).
+  const auto row = [this](int r) { return row_bits_.data() + static_cast<std::size_t>(r + 1) * row_words_; };
+  const auto col = [this](int c) { return col_bits_.data() + static_cast<std::size_t>(c + 1) * col_words_; };
+  const auto open = [&](int c, int r) { return line_bit(row(r), c); };
+  // The first cell where a straight scan from (c, r) (inclusive) along a row (dc = +-1) or a
+  // column (dr = +-1) may turn: the goal or a cell with a forced neighbour; kNoCell when an
+  // untraversable cell comes first.
+  const auto scan_row = [&](int c, int r, int dc) {
+    const int on_line = r == gr ? gc : kNoCell;
+    return dc > 0 ? scan_forward(row(r), row(r - 1), row(r + 1), c, on_line)
+                  : scan_backward(row(r), row(r - 1), row(r + 1), c, on_line);
+  };
+  const auto scan_col = [&](int c, int r, int dr) {
+    const int on_line = c == gc ? gr : kNoCell;
+    return dr > 0 ? scan_forward(col(c), col(c - 1), col(c + 1), r, on_line)
+                  : scan_backward(col(c), col(c - 1), col(c + 1), r, on_line);
   };
   // The jump point reached from (c, r) (the first cell after the node) along (dc, dr), if any.
   const auto jump = [&](int c, int r, int dc, int dr, int& jc, int& jr) {
-    for (;;) {
+    if (dr == 0 || dc == 0) {
+      const int x = dr == 0 ? scan_row(c, r, dc) : scan_col(c, r, dr);
+      if (x == kNoCell) return false;
+      jc = dr == 0 ? x : c, jr = dr == 0 ? r : x;
+      return true;
+    }
+    for (;; c += dc, r += dr) {
       if (!open(c, r)) return false;
       if (c == gc && r == gr) break;
-      if (dc != 0 && dr != 0) {
-        if (straight_finds(c + dc, r, dc, 0) || straight_finds(c, r + dr, 0, dr)) break;
-        if (!open(c + dc, r) || !open(c, r + dr)) return false;  // no corner cutting
-      } else if (dc != 0) {
-        if ((open(c, r - 1) && !open(c - dc, r - 1)) || (open(c, r + 1) && !open(c - dc, r + 1))) break;
-      } else {
-        if ((open(c - 1, r) && !open(c - 1, r - dr)) || (open(c + 1, r) && !open(c + 1, r - dr))) break;
-      }
-      c += dc, r += dr;
+      if (scan_row(c + dc, r, dc) != kNoCell || scan_col(c, r + dr, dr) != kNoCell) break;
+      if (!open(c + dc, r) || !open(c, r + dr)) return false;  // no corner cutting
     }
     jc = c, jr = r;
     return true;

@@ -77,8 +77,8 @@ class GridSearch {
   }
 
   void classify(const DistanceField& field);  // mask_, distance_, components_ from the field
-  void pad_mask();                            // padded_ from mask_
-  void set_mask(std::size_t i, std::uint8_t v) noexcept;  // mask_[i] and its padded_ cell
+  void build_lines();                         // row_bits_, col_bits_ from mask_
+  void set_mask(std::size_t i, std::uint8_t v) noexcept;  // mask_[i] and its two bits
   // The cells of start and goal, when both are traversable and in one component.
   bool connected_cells(Vec2 start, Vec2 goal, int& sc, int& sr, int& gc, int& gr) const noexcept;
   std::uint32_t begin_query() const;                        // the query's "reached" stamp
@@ -87,9 +87,12 @@ class GridSearch {
   OccupancyGrid grid_;               // geometry only (cells kept for world_to_cell)
   int width_ = 0, height_ = 0;
   std::vector<std::uint8_t> mask_;   // 1 = traversable
-  // mask_ with a border of untraversable cells, (width + 2) x (height + 2): the jump point
-  // search's scans read it without bounds checks (they never go further than the border).
-  std::vector<std::uint8_t> padded_;
+  // mask_ as lines of bits, for rows -1 .. height (row_bits_, row_words_ words each) and for
+  // columns -1 .. width (col_bits_): the jump point search scans 64 cells of a row or column at
+  // a time, and the border lines and each line's padding read untraversable, so its scans need
+  // no bounds checks (see src/planning/bit_lines.hpp).
+  std::vector<std::uint64_t> row_bits_, col_bits_;
+  std::size_t row_words_ = 0, col_words_ = 0;
   std::vector<float> distance_;      // field distance at each cell centre (m)
   std::vector<int> components_;      // per cell, -1 = not traversable
   std::size_t traversable_count_ = 0;
