@@ -149,12 +149,14 @@ Status FollowTarget::compute(double now, const Pose2& map_T_base, const Followed
 }
 
 double FollowTarget::allowed_toward(double d) const noexcept {
-  // No component toward the person inside proxemic_min (d: footprint to their centre); a
-  // linearly shrinking one up to the band's inner edge. (Shrinking from band_min to zero 0.2 m
-  // further out kept the walks' ends in the band but squeezed the base into passers-by coming
-  // the other way: 15 willow contacts in 30 runs.)
-  const FollowConfig& c = config_;
-  return limits_.max_speed * std::clamp((d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m + 1e-9), 0.0, 1.0);
+  // Toward the person (d: footprint to their centre) no faster than the base can brake from
+  // before the edge, none inside it. Alone with the person the edge is the band's: a walk that
+  // ends while the base catches up on its place ahead, slid toward the person off a wall,
+  // would otherwise end with it cut in beside them. With passers-by near, the blend needs the
+  // room down to the proxemic minimum to slide aside for them (held at the band's edge, crowd
+  // walks lost the person, and Willow walks ran into passers-by).
+  const double edge = passers_by_near_ ? config_.proxemic_min_m : config_.band_min_m;
+  return std::min(limits_.max_speed, std::sqrt(2.0 * limits_.max_accel * std::max(0.0, d - edge)));
 }
 
 bool FollowTarget::proxemic_limit(const Pose2& map_T_base, const FollowedPerson& target, Vec2& toward_map, double& allowed) const noexcept {

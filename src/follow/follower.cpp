@@ -96,6 +96,17 @@ void Follower::use_external(double now, const Stamped<PersonObservation>& person
   }
 }
 
+bool Follower::passer_by_near(double now, const Pose2& map_T_base) const noexcept {
+  const FollowConfig& f = config_.follow;
+  for (int i = 0; i < tracker_.count(); ++i) {
+    const PersonTrack& t = tracker_.track(i);
+    if (!t.confirmed() || t.id == target_.track_id() || now - t.last_update_s > config_.passer_by_coast_s) continue;
+    const double gap = law_.footprint_distance(map_T_base, t.position_at(now)) - f.proxemic_min_m - f.proxemic_margin_m;
+    if (could_meet_within_horizon(gap, norm(t.velocity), guard_.settings())) return true;
+  }
+  return false;
+}
+
 ProxemicVerdict Follower::guard_people(double now, const Pose2& map_T_base, const Twist2& now_velocity, const KeepOff& wall,
                                        Twist2& command) const noexcept {
   if (!configured_ || !is_finite(map_T_base) || !is_finite(command) || !is_finite(now_velocity)) return ProxemicVerdict::clear;
@@ -182,6 +193,7 @@ Status Follower::step(double now, const Pose2& map_T_base, const SensorFrame& se
     law_.reset(behind_of_);
   }
   target_.update(tracker_, now);
+  law_.set_passers_by_near(passer_by_near(now, map_T_base));
   return law_.compute(now, map_T_base, target_, u_h);
 }
 

@@ -191,7 +191,7 @@ ProxemicVerdict ProxemicGuard::guard(Vec2 base, Vec2 now_velocity, Vec2 wanted, 
     const Vec2 rel_pos = p.position - base;
     const double radius = std::max(0.0, p.footprint_reach_m) + std::max(s.min_distance_m, p.min_distance_m) + s.margin_m;
     // Far beyond any meeting within the horizon at both speeds: no constraint.
-    if (norm(rel_pos) - radius > s.horizon_s * (s.max_speed_mps + norm(p.velocity))) continue;
+    if (!could_meet_within_horizon(norm(rel_pos) - radius, norm(p.velocity), s)) continue;
     // Only people who walk at the robot: someone standing or walking past is an obstacle the
     // blend already keeps its distance from.
     if (dot(p.velocity, -normalized(rel_pos)) < std::max(kApproachingMps, p.approach_min_mps)) continue;

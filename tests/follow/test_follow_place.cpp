@@ -107,6 +107,58 @@ TEST(FollowPlace, LeadsOnThePersonsLineWhereThereIsNoRoomBesideThem) {
   EXPECT_GE(field->distance(d.place), c.place_clearance_m);
 }
 
+TEST(FollowPlace, CatchingUpBesideAWallTheBaseDoesNotCutIn) {
+  // A 2.6 m corridor with the person walking its centre line at a crutch user's pace; the robot,
+  // 0.3 m behind them and 0.95 m to the side (as after a rest it waited out beside them), must
+  // regain its place ahead, which the wall narrows toward the person's line. The base is slid
+  // toward the person besides, as the blend slides it off the wall, and the proxemic rule holds
+  // that motion too (the controller applies it to the blend's command). Inside the band's
+  // inner edge the base never moves toward the person, so it overtakes along that edge; before,
+  // the rule let it in to the proxemic minimum and the slide carried it to 0.49 m. (What is
+  // left is the person's own pace closing on a base just ahead: the proxemic guard's part.)
+  const FollowConfig c;
+  PersonTracker tracker;
+  tracker.configure(PersonTrackerConfig{});
+  FollowedPerson target;
+  target.configure(FollowedPersonConfig{});
+  const Vec2 pace{0.22, 0.0};
+  auto person_at = [&](double t) { return pace * t; };
+  PersonCandidate z;
+  z.kind = CandidateKind::leg_pair;
+  z.position = person_at(0.0);
+  const int id = tracker.add_confirmed(0.0, z);
+  ASSERT_TRUE(target.designate(tracker, id, 0.0));
+  FollowTarget law;
+  law.configure(c);
+  law.set_geometry(Footprint{}, corridor(1.3));
+  Pose2 robot{-0.3, 0.95, -0.2};
+  law.reset(robot);
+  const Vec2 slide{0.0, -0.1};  // off the wall, toward the person's line (map frame, m/s)
+  const double dt = 0.02;
+  const double max_speed = law.limits().max_speed;
+  Vec2 v;  // the base's velocity (map frame), changed at most max_accel
+  double closest = 1e9;
+  for (int k = 1; k <= 750; ++k) {
+    const double t = k * dt;
+    if (k % 5 == 0) {  // a measurement every 0.1 s
+      z.position = person_at(t);
+      ASSERT_TRUE(tracker.update_track(id, t, z));
+    }
+    ASSERT_EQ(target.update(tracker, t), TargetState::tracking);
+    Twist2 u;
+    law.compute(t, robot, target, u);
+    Vec2 wanted = law.proxemics(robot, robot.rotate_vector(u.linear()) + slide, target);
+    if (norm(wanted) > max_speed) wanted = wanted * (max_speed / norm(wanted));
+    const Vec2 change = wanted - v;
+    const double step = law.limits().max_accel * dt;
+    v += norm(change) > step ? change * (step / norm(change)) : change;
+    robot = Pose2{robot.x + v.x * dt, robot.y + v.y * dt, robot.yaw + u.omega * dt};
+    if (t > 1.0) closest = std::min(closest, law.footprint_distance(robot, person_at(t)));
+  }
+  EXPECT_GT(robot.x, person_at(15.0).x + 0.5);  // it did get ahead
+  EXPECT_GE(closest, c.proxemic_min_m + c.proxemic_margin_m);
+}
+
 TEST(FollowPlace, NeverBehindAWallFromThePerson) {
   // A thin wall 0.5 m to the person's left, with free floor beyond it where the configured
   // place lies: that place is free but out of the person's sight. No place on the left is in

@@ -268,17 +268,17 @@ struct LawAndTarget {
   }
 };
 
-TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {
+TEST(FollowTarget, NeverMovesTowardThePersonInsideTheBand) {
   LawAndTarget s;
   PersonTracker& tracker = s.tracker;
   FollowedPerson& target = s.target;
   FollowTarget& law = s.law;
-  // The person at many places within 0.5 m, walking in many directions, some of them straight
-  // at the robot: the command never has a component toward them.
+  // The person at many places within the band's inner edge (0.7 m), walking in many directions,
+  // some of them straight at the robot: the command never has a component toward them.
   int checked = 0;
   for (int a = 0; a < 12; ++a) {
     for (int h = 0; h < 8; ++h) {
-      for (double d : {0.2, 0.35, 0.49}) {
+      for (double d : {0.2, 0.35, 0.49, 0.6, 0.69}) {
         tracker.reset();
         const Pose2 robot{0.5, -0.3, 0.4};
         const Vec2 p = robot.position() + rotate({d, 0.0}, a * kPi / 6.0);
@@ -309,12 +309,14 @@ TEST(FollowTarget, NeverMovesTowardThePersonInsideTheProxemicMinimum) {
       }
     }
   }
-  EXPECT_EQ(checked, 12 * 8 * 3);
+  EXPECT_EQ(checked, 12 * 8 * 5);
 }
 
 TEST(FollowTarget, TheProxemicLimitIsTheRuleAsAHalfPlane) {
   // The half-plane the blend holds (proxemic_limit): toward the person's estimate, at most 0
-  // inside proxemic_min, then linearly up to max speed at the band's inner edge.
+  // inside the edge, then the speed the base brakes from (at max_accel) over the distance
+  // beyond it, up to max speed. The edge is the band's inner one while nobody else is near,
+  // the proxemic minimum with passers-by near (room for the blend to slide aside for them).
   LawAndTarget s;
   PersonTracker& tracker = s.tracker;
   FollowedPerson& target = s.target;
@@ -328,28 +330,35 @@ TEST(FollowTarget, TheProxemicLimitIsTheRuleAsAHalfPlane) {
   z.position = {0.0, 2.0};
   ASSERT_TRUE(target.designate(tracker, tracker.add_confirmed(0.0, z), 0.0));
   const FollowConfig& c = law.config();
-  int inside = 0, ramp = 0, beyond = 0;
-  for (double y = 0.5; y <= 2.0; y += 0.05) {
-    const Pose2 robot{0.0, 2.0 - y, 0.3};
-    ASSERT_TRUE(law.proxemic_limit(robot, target, toward, allowed));
-    EXPECT_NEAR(toward.x, 0.0, 1e-9);
-    EXPECT_NEAR(toward.y, 1.0, 1e-9);
-    const double d = law.footprint_distance(robot, z.position);
-    const double f = (d - c.proxemic_min_m) / (c.band_min_m - c.proxemic_min_m);
-    EXPECT_NEAR(allowed, law.limits().max_speed * std::clamp(f, 0.0, 1.0), 1e-6);
-    if (d <= c.proxemic_min_m) {
-      EXPECT_EQ(allowed, 0.0);
-      ++inside;
-    } else if (d >= c.band_min_m) {
-      EXPECT_NEAR(allowed, law.limits().max_speed, 1e-6);
-      ++beyond;
-    } else {
-      ++ramp;
+  const MotionLimits& lim = law.limits();
+  const double braking_room = lim.max_speed * lim.max_speed / (2.0 * lim.max_accel);  // 0.2 m
+  EXPECT_FALSE(law.passers_by_near());  // alone with the person until told otherwise
+  for (const bool near : {false, true}) {
+    law.set_passers_by_near(near);
+    const double edge = near ? c.proxemic_min_m : c.band_min_m;
+    int inside = 0, ramp = 0, beyond = 0;
+    for (double y = 0.5; y <= 2.0; y += 0.05) {
+      const Pose2 robot{0.0, 2.0 - y, 0.3};
+      ASSERT_TRUE(law.proxemic_limit(robot, target, toward, allowed));
+      EXPECT_NEAR(toward.x, 0.0, 1e-9);
+      EXPECT_NEAR(toward.y, 1.0, 1e-9);
+      const double d = law.footprint_distance(robot, z.position);
+      if (d <= edge) {
+        EXPECT_EQ(allowed, 0.0) << "d " << d << " near " << near;
+        ++inside;
+      } else if (d >= edge + braking_room) {
+        EXPECT_NEAR(allowed, lim.max_speed, 1e-6);
+        ++beyond;
+      } else {
+        // Braking at max_accel from `allowed` stops the base within d - edge.
+        EXPECT_NEAR(allowed * allowed / (2.0 * lim.max_accel), d - edge, 1e-6);
+        ++ramp;
+      }
     }
+    EXPECT_GT(inside, 0);
+    EXPECT_GT(ramp, 0);
+    EXPECT_GT(beyond, 0);
   }
-  EXPECT_GT(inside, 0);
-  EXPECT_GT(ramp, 0);
-  EXPECT_GT(beyond, 0);
 }
 
 TEST(FollowTarget, ConfigurationIsChecked) {

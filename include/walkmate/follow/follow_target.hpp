@@ -53,10 +53,11 @@ struct FollowConfig {
   /// metrics report the in-band fraction.
   double band_min_m = 0.7;
   double band_max_m = 1.5;
-  /// Never closer: inside this distance the command has no component toward the person (m).
-  /// Between it and band_min_m the approach speed is scaled down linearly. The blend holds the
-  /// rule as a hard constraint too, so that its slide along an obstacle cannot carry the base
-  /// toward the person either.
+  /// Never closer (m): the command's component toward the person is limited to what the base
+  /// can brake from (at max_accel) before an edge: band_min_m while nobody else is near
+  /// (set_passers_by_near()), this one with passers-by near, where the room between the two is
+  /// the blend's to slide aside into. The blend holds the rule as a hard constraint too, so
+  /// that its slide along an obstacle cannot carry the base toward the person either.
   double proxemic_min_m = 0.5;
   /// The proxemic guard (ProxemicGuard) keeps every tracked person, the followed one included,
   /// proxemic_min_m plus this margin from the footprint (m): the margin covers the tracker's
@@ -163,14 +164,19 @@ class FollowTarget {
   /// this direction of travel in the front view (person_bearing_slack_rad); until it is given,
   /// the law's own velocity stands for it. The blend's detours round obstacles make the two
   /// differ by up to 90 deg, and it is the base's motion that runs into what it cannot see.
+  /// Whether a tracked passer-by is near enough to meet the base within the proxemic guard's
+  /// horizon (the Follower tells, each step): the proxemic rule then keeps the person at
+  /// proxemic_min_m instead of band_min_m.
+  void set_passers_by_near(bool near) noexcept { passers_by_near_ = near; }
+  bool passers_by_near() const noexcept { return passers_by_near_; }
   void set_travel(Vec2 v_map) noexcept {
     travel_ = v_map;
     have_travel_ = true;
   }
   const FollowDiagnostics& diagnostics() const noexcept { return diag_; }
-  /// The proxemic rule compute() applies, for any planar velocity (map frame): no component
-  /// toward the followed person inside proxemic_min_m, a linearly shrinking one up to
-  /// band_min_m. The controller applies it to a corridor's detour too, and the blend holds it as
+  /// The proxemic rule compute() applies, for any planar velocity (map frame): toward the
+  /// followed person no faster than the base can brake from before the edge the rule keeps
+  /// (FollowConfig::proxemic_min_m), none inside it. The controller applies it to a corridor's detour too, and the blend holds it as
   /// a half-plane (proxemic_limit()). Passers-by are the corridor's and the blend's (live
   /// obstacles), as in the pushed mode.
   Vec2 proxemics(const Pose2& map_T_base, Vec2 v_map, const FollowedPerson& target) const noexcept;
@@ -196,6 +202,7 @@ class FollowTarget {
   bool have_place_ = false;
   Vec2 travel_;  // see set_travel()
   bool have_travel_ = false;
+  bool passers_by_near_ = false;  // see set_passers_by_near()
   FollowDiagnostics diag_;
   double heading_ = 0.0;       // the person's last walking direction (map frame)
   bool heading_known_ = false;

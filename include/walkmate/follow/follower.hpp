@@ -127,6 +127,9 @@ class Follower {
 
  private:
   void use_external(double now, const Stamped<PersonObservation>& person) noexcept;
+  /// A confirmed passer-by (updated within passer_by_coast_s) who could meet the base within
+  /// the proxemic guard's horizon: the follow law's proxemic rule then leaves the blend room.
+  bool passer_by_near(double now, const Pose2& map_T_base) const noexcept;
   void drop_mapped_candidates() noexcept;
 
   FollowerConfig config_;

@@ -53,6 +53,13 @@ struct ProxemicGuardSettings {
   double max_speed_mps = 0.35;  ///< the base's speed limit
 };
 
+/// Whether a person `gap_m` beyond their kept distance (footprint to their centre, less the
+/// minimum and the margin) walking at `speed_mps` could meet the base within the horizon, both
+/// at full speed: the guard leaves out anyone further.
+inline bool could_meet_within_horizon(double gap_m, double speed_mps, const ProxemicGuardSettings& s) noexcept {
+  return gap_m <= s.horizon_s * (s.max_speed_mps + speed_mps);
+}
+
 class ProxemicGuard {
  public:
   static constexpr int kMaxPeople = kMaxPersonTracks;
