@@ -100,7 +100,7 @@ bool Follower::passer_by_near(double now, const Pose2& map_T_base) const noexcep
   const FollowConfig& f = config_.follow;
   for (int i = 0; i < tracker_.count(); ++i) {
     const PersonTrack& t = tracker_.track(i);
-    if (!t.confirmed() || t.id == target_.track_id() || now - t.last_update_s > config_.passer_by_coast_s) continue;
+    if (t.id == target_.track_id() || now - t.last_update_s > config_.passer_by_coast_s) continue;
     const double gap = law_.footprint_distance(map_T_base, t.position_at(now)) - f.proxemic_min_m - f.proxemic_margin_m;
     if (could_meet_within_horizon(gap, norm(t.velocity), guard_.settings())) return true;
   }

@@ -127,8 +127,10 @@ class Follower {
 
  private:
   void use_external(double now, const Stamped<PersonObservation>& person) noexcept;
-  /// A confirmed passer-by (updated within passer_by_coast_s) who could meet the base within
-  /// the proxemic guard's horizon: the follow law's proxemic rule then leaves the blend room.
+  /// A passer-by's track, tentative ones included (updated within passer_by_coast_s), that
+  /// could meet the base within the proxemic guard's horizon: the follow law's proxemic rule
+  /// then leaves the blend room. Tentative tracks count: a crowd member just seen again after
+  /// the blind gap between the lasers is as near as a confirmed one.
   bool passer_by_near(double now, const Pose2& map_T_base) const noexcept;
   void drop_mapped_candidates() noexcept;
 
