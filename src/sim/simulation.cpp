@@ -184,6 +184,9 @@ RunLog Simulation::run(Controller& controller) const {
     r.intent = out.intent;
     r.push_estimate = out.push_force;
     r.status = out.status;
+    r.active_constraint = out.active_constraint;
+    r.corridor_valid = out.corridor_valid;
+    r.corridor_suggestion = out.corridor_suggestion;
     r.compliance = out.compliance;
     r.clearance_estimate = out.clearance_m;
     r.clearance = truth.distance;

@@ -54,6 +54,9 @@ struct StepRecord {
   Twist2 intent;                ///< the controller's estimate of the person's intent
   Vec2 push_estimate;           ///< the controller's estimate of push_force (base frame, N)
   Status status = Status::ok;
+  ActiveConstraint active_constraint = ActiveConstraint::none;  ///< what shaped the command
+  bool corridor_valid = false;  ///< the controller had a corridor this cycle
+  Twist2 corridor_suggestion;   ///< the corridor's (or the safe push's) suggestion (base frame)
   double compliance = 1.0;      ///< R_c the controller used
   double clearance_estimate = 0.0;  ///< the controller's own clearance
   double clearance = 0.0;       ///< true clearance of the footprint (m)
