@@ -7,6 +7,7 @@
 
 #include "controller/approach_limit.hpp"
 #include "controller/blind_lead_limit.hpp"
+#include "controller/way_round.hpp"
 #include "walkmate/blending/blender.hpp"
 #include "walkmate/clearance/distance_field.hpp"
 #include "walkmate/core/compliance.hpp"
@@ -386,7 +387,8 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
 
   // The stop zone (see stop_zone_holds()).
   m.way_blocked = pose_ok && m.config.mode == ControlMode::assisted && wants_motion &&
-                  stop_zone_holds(m.way_blocked, m.clearance, m.config.planner, map_T_base, proposed, u_h);
+                  stop_zone_holds(m.way_blocked, m.clearance, m.config.planner, map_T_base, proposed, u_h) &&
+                  !way_round_opens(m.clearance, m.config.planner, map_T_base, u_h, u_c, corridor_valid);
   if (m.way_blocked) {
     // The whole command: turning in place swung the lane off the person, and the base then
     // crept round them.

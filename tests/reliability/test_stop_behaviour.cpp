@@ -179,3 +179,48 @@ TEST(StopBehaviour, FalseStopsOnClearCorridorsStayUnderTwoPercent) {
     EXPECT_EQ(r.log.collisions, 0) << name;
   }
 }
+
+// Issue 22's class 2: a stop for something that appears becomes a way round once it proves
+// static. A trolley comes out of the side opening into the path and stays there while the person
+// keeps pushing toward it: the robot stops for it as for a person (way_blocked), holds while it
+// could still be someone about to walk on (kStaticObstacleS), then the corridor leads round it
+// to the goal without touching it. Before, the hold lasted as long as the push (the whole walk).
+TEST(StopBehaviour, TrolleyLeftInTheWayStopsThenLeadsRound) {
+  constexpr double kHoldAtLeastS = 5.0;   // a person standing a few seconds is still waited for
+  constexpr double kHoldAtMostS = 15.0;   // ... a static trolley not for the rest of the walk
+  const ProbedRun r = run_probed(suite_scenario("stop_trolley_left_in_the_way"), "blend", real_time_start);
+  const ObstacleSpec& trolley = r.scenario.obstacles.front();
+  double half_width = 0.0;
+  for (const Vec2& v : r.config.footprint) half_width = std::max(half_width, std::fabs(v.y));
+  const auto in_path = [&](const sim::StepRecord& s) {
+    const Vec2 p = s.pose.inverse_transform(moving_position(trolley, s.t));
+    return p.x > 0.0 && std::fabs(p.y) < half_width + trolley.radius;
+  };
+  const auto speed = [](const sim::StepRecord& s) { return planar_speed(s.command); };
+  const auto& st = r.log.steps;
+  std::size_t k = 0;
+  while (k < st.size() && !in_path(st[k])) ++k;
+  ASSERT_LT(k, st.size()) << "the trolley never came into the path";
+  std::size_t still = k;
+  while (still < st.size() && speed(st[still]) > kStill_mps) ++still;
+  ASSERT_LT(still, st.size()) << "the robot never stopped for the trolley";
+  std::size_t moving = still;
+  while (moving < st.size() && speed(st[moving]) <= kMoving_mps) ++moving;
+  ASSERT_LT(moving, st.size()) << "the robot never moved on";
+  int held_way_blocked = 0;
+  for (std::size_t j = still; j < moving; ++j) held_way_blocked += st[j].status == Status::way_blocked ? 1 : 0;
+  const double held_cycles = static_cast<double>(std::max<std::size_t>(1, moving - still));
+  const double hold_s = st[moving].t - st[still].t;
+  std::cout << "stop_trolley_left_in_the_way: in path t = " << st[k].t << " s; standstill +" << st[still].t - st[k].t
+            << " s; held " << hold_s << " s (" << 100.0 * held_way_blocked / held_cycles
+            << " % way_blocked); reached the goal " << r.log.reached_goal << " at t = " << r.log.end_time
+            << " s; min clearance " << r.metrics.min_clearance_m << " m; collisions " << r.log.collisions << "\n";
+  EXPECT_LE(st[still].t - st[k].t, kStopGate_s + 1.0) << "the stop for what appears stays";
+  EXPECT_GE(hold_s, kHoldAtLeastS) << "the stop must hold a while: it could be someone who walks on";
+  EXPECT_LE(hold_s, kHoldAtMostS) << "a static obstacle must become a way round";
+  EXPECT_GE(held_way_blocked, 0.9 * held_cycles) << "the hold says why";
+  EXPECT_TRUE(in_path(st[moving])) << "the robot moved on while the trolley still stood in the path";
+  EXPECT_TRUE(r.log.reached_goal) << "the corridor must lead round the trolley to the goal";
+  EXPECT_EQ(r.log.collisions, 0);
+  EXPECT_GT(r.metrics.min_clearance_m, 0.0);
+}

@@ -1,0 +1,27 @@
+#pragma once
+// When the stop zone's hold becomes a way round (issue #22, class 2). The stop zone holds the
+// base for an unmapped obstacle that appeared in the lane ahead, for as long as the person
+// pushes toward it. A chair or box does not go away, so a person who keeps pushing at it was
+// held for minutes while the corridor already led round it. Once the obstacle in the pushed lane
+// has proved static (its hits held for kStaticObstacleS) and the corridor's suggestion leads
+// where the footprint's lane holds no unmapped obstacle, the hold lifts and the blend leads
+// round. Where the corridor offers no such lane the hold stays: `way_blocked`, for the therapist.
+// Something that moves again (a person walking on) is seen afresh and stops the base again.
+#include "walkmate/clearance/local_clearance_map.hpp"
+#include "walkmate/control/planner_config.hpp"
+#include "walkmate/core/geometry.hpp"
+
+namespace walkmate {
+
+/// How long (s) the hits of an unmapped obstacle in the way must have been held before it counts
+/// as static: longer than a person who steps into the way stands there (the stop must hold for
+/// them, tests/reliability/test_stop_behaviour.cpp), well below the minutes a held base stood.
+inline constexpr double kStaticObstacleS = 10.0;
+
+/// True when the hold of the stop zone (pushed along u_h, base frame) should lift for the
+/// corridor's suggestion u_c (base frame; corridor_valid false: there is none). noexcept and
+/// allocation-free (two footprint sweeps and an age look-up).
+bool way_round_opens(const LocalClearanceMap& clearance, const PlannerConfig& pc, const Pose2& map_T_base,
+                     const Twist2& u_h, const Twist2& u_c, bool corridor_valid) noexcept;
+
+}  // namespace walkmate
