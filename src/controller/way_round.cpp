@@ -10,6 +10,8 @@ bool way_round_opens(const LocalClearanceMap& clearance, const PlannerConfig& pc
                      const Twist2& u_h, const Twist2& u_c, bool corridor_valid) noexcept {
   constexpr double kObstacleRadiusM = 0.15;  // the hits around the lane's contact point (as the stop zone)
   if (!corridor_valid || !(norm(u_c.linear()) > 1e-3) || !(norm(u_h.linear()) > 1e-3)) return false;
+  // A corridor that turns back on the push is a detour the person did not ask for, not a way round.
+  if (dot(u_c.linear(), u_h.linear()) <= 0.0) return false;
   const auto zone_for = [&](const Twist2& t) {
     const double v = std::min(pc.limits.max_speed, norm(t.linear()));
     return stopping_zone_m(v, pc.control.stop_zone_time_s, pc.control.stop_distance_m, pc.limits.max_accel);

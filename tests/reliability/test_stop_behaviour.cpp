@@ -224,3 +224,30 @@ TEST(StopBehaviour, TrolleyLeftInTheWayStopsThenLeadsRound) {
   EXPECT_EQ(r.log.collisions, 0);
   EXPECT_GT(r.metrics.min_clearance_m, 0.0);
 }
+
+// ... and where there is no way round the stop stays, saying so: something that fills the
+// corridor from wall to wall comes out of the side opening and stays. From the standstill to the
+// end of the walk (more than 40 s past kStaticObstacleS) the base stands, way_blocked, and
+// touches nothing.
+TEST(StopBehaviour, CorridorBlockedStaysStoppedAsWayBlocked) {
+  const ProbedRun r = run_probed(suite_scenario("stop_corridor_blocked"), "blend", real_time_start);
+  const double t_arrived = r.scenario.obstacles.front().waypoints.back().t;
+  const auto& st = r.log.steps;
+  std::size_t still = 0;
+  while (still < st.size() && (st[still].t < t_arrived - 2.0 || planar_speed(st[still].command) > kStill_mps)) ++still;
+  ASSERT_LT(still, st.size()) << "the robot never stopped";
+  int blocked = 0, moving = 0;
+  for (std::size_t j = still; j < st.size(); ++j) {
+    blocked += st[j].status == Status::way_blocked ? 1 : 0;
+    moving += planar_speed(st[j].command) > kStill_mps ? 1 : 0;
+  }
+  const double cycles = static_cast<double>(st.size() - still);
+  std::cout << "stop_corridor_blocked: standstill t = " << st[still].t << " s; until the end (" << st.back().t
+            << " s): way_blocked " << 100.0 * blocked / cycles << " %, moving " << 100.0 * moving / cycles
+            << " %; min clearance " << r.metrics.min_clearance_m << " m; collisions " << r.log.collisions << "\n";
+  EXPECT_GT(st.back().t - st[still].t, 40.0 + 10.0) << "the walk must last well past the static time";
+  EXPECT_GE(blocked, 0.95 * cycles) << "no way round: the hold stays and says why";
+  EXPECT_EQ(moving, 0) << "no creeping toward what blocks the corridor";
+  EXPECT_EQ(st.back().status, Status::way_blocked);
+  EXPECT_EQ(r.log.collisions, 0);
+}
