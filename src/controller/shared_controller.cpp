@@ -385,7 +385,8 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     if (blind.blocked && is_ok(status)) status = Status::blind_way_blocked;
   }
 
-  // The stop zone (see stop_zone_holds()).
+  // The stop zone (see stop_zone_holds()); for an obstacle that proved static, way_round_opens()
+  // lifts the hold where the corridor leads round it.
   m.way_blocked = pose_ok && m.config.mode == ControlMode::assisted && wants_motion &&
                   stop_zone_holds(m.way_blocked, m.clearance, m.config.planner, map_T_base, proposed, u_h) &&
                   !way_round_opens(m.clearance, m.config.planner, map_T_base, u_h, u_c, corridor_valid);
