@@ -11,8 +11,9 @@
 //                                  the stop distance within 0.5 s
 //   blind lead   assisted          the base's back leads where no laser   hold that component to what the
 //                                  sees                                   back sonar can stop for
-//   stop zone    assisted          an unmapped obstacle appears in the    stop until the lane clears
-//                                  lane ahead
+//   stop zone    assisted          an unmapped obstacle appears in the    stop until the lane clears, or
+//                                  lane ahead                             (once it proved static) until the
+//                                                                         corridor leads round it
 //
 // A later guard sees the command the earlier ones left. Every guard is noexcept and
 // allocation-free.
@@ -36,6 +37,8 @@ struct GuardScene {
   bool pose_ok = false;     ///< map_T_base is fresh and finite (no guard acts without it)
   Pose2 map_T_base;
   Twist2 u_h;               ///< what the person wants (base frame)
+  Twist2 u_c;               ///< the corridor's suggestion (base frame)
+  bool corridor_valid = false;
   Twist2 last_command;      ///< what the base was sent last cycle (base frame)
   double clearance_m = 1e9; ///< d, as perception has it this cycle
   KeepOff wall;             ///< the nearest obstacle's hard limit, which giving way must not break

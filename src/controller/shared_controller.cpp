@@ -262,6 +262,8 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
                    pose_ok,
                    map_T_base,
                    want.u_h,
+                   u_c,
+                   corridor_valid,
                    m.memory.last_command,
                    d,
                    wall,
