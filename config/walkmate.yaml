@@ -233,6 +233,12 @@ intent:
     # The weight's moment grows with the tilt up to this; beyond it a joint is driven past what its
     # motor holds (a push at the torque limit), not tilted by its weight. (rad, in (0, 0.5])
     gravity_tilt_max: 0.06
+    # With knee and hip pitch both as inputs, solve the lean's moment from the pair (a lean on the
+    # contact loads both with the same lever) and take it off both before averaging their forces.
+    separate_lean: true
+    # Low-pass of the lean's moment: a lean changes slowly, the servos' transients and the tremor
+    # fast. (s, in (0, 10])
+    lean_time_constant: 0.5
   # Online personalisation of threshold, noise floor and gain (finding 7).
   adaptation:
     # A person whose typical push is this keeps the profile's gain. (N, in [2, 100])

@@ -26,11 +26,14 @@ intent::PatientProfile profile_for(const Scenario& s) {
       p.reversed = true;  // the person stands in front: the base drives reversed (finding 3)
       break;
     case ContactPoint::neck:
-      // The hemiplegic patient's neck input (finding 4): the head pitch carries the forward push,
-      // the hip roll the sideways one. The head yaw is not an input: a forward push a few
-      // centimetres off the head's middle twists it as a sideways push would.
+      // The hemiplegic patient's neck input (finding 4), as config/patients/neck_hemiplegic.yaml:
+      // the push reaches the legs through the torso, forward from the knee and hip pitch (a lean
+      // on the head cancels in their difference), sideways from the hip roll. Not the head
+      // joints: the head pitch's lever is a few centimetres (a lean outweighs the push there),
+      // and a forward push off the head's middle twists the head yaw as a sideways push would.
       for (std::size_t j = 0; j < p.inputs.size(); ++j) p.inputs[j].enabled = false;
-      p.inputs[static_cast<std::size_t>(JointId::head_pitch)].enabled = true;
+      p.inputs[static_cast<std::size_t>(JointId::knee_pitch)].enabled = true;
+      p.inputs[static_cast<std::size_t>(JointId::hip_pitch)].enabled = true;
       p.inputs[static_cast<std::size_t>(JointId::hip_roll)].enabled = true;
       break;
   }

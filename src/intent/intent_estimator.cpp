@@ -61,6 +61,7 @@ struct IntentEstimator::Impl final : detail::EventSink {
   bool pose_warned = false;
 
   // Detection.
+  double lean_torque = 0.0;  // the weight on the contact's moment about the pitch axes (N m), low-passed
   bool pushing = false;
   double above_since = -1.0, below_since = -1.0;
 
@@ -83,6 +84,7 @@ struct IntentEstimator::Impl final : detail::EventSink {
   }
 
   void reset_filters() noexcept {
+    lean_torque = 0.0;
     for (std::size_t j = 0; j < kN; ++j) {
       tau_filter[j].reset(0.0);
       theta_filter[j].reset(0.0);
@@ -121,7 +123,7 @@ struct IntentEstimator::Impl final : detail::EventSink {
   bool inputs_valid(double now, const JointSignals& js, IntentOutput& out) noexcept;
   void joint_loads(double dt, const JointSignals& js, JointArray& load, JointArray& theta_raw) noexcept;
   void calibrate(double now, const JointSignals& js, const JointArray& load, const JointArray& theta_raw) noexcept;
-  PushEstimate estimate_push(const JointSignals& js, const JointArray& load, const JointArray& theta_raw,
+  PushEstimate estimate_push(double dt, const JointSignals& js, const JointArray& load, const JointArray& theta_raw,
                              IntentOutput& out) noexcept;
   void detect(double now, double magnitude) noexcept;
   void personalise(double dt, double magnitude) noexcept;
@@ -348,8 +350,8 @@ void IntentEstimator::Impl::calibrate(double now, const JointSignals& js, const 
 
 // Eq. 3: the external torque per joint (total minus friction minus holding) and the planar push
 // at the contact from the profile's input joints; out.motion gets every joint's V_m.
-IntentEstimator::Impl::PushEstimate IntentEstimator::Impl::estimate_push(const JointSignals& js, const JointArray& load,
-                                                                         const JointArray& theta_raw,
+IntentEstimator::Impl::PushEstimate IntentEstimator::Impl::estimate_push(double dt, const JointSignals& js,
+                                                                         const JointArray& load, const JointArray& theta_raw,
                                                                          IntentOutput& out) noexcept {
   PushEstimate e;
   double fx_sum = 0.0, fy_sum = 0.0, wx = 0.0, wy = 0.0;
@@ -360,7 +362,7 @@ IntentEstimator::Impl::PushEstimate IntentEstimator::Impl::estimate_push(const J
   // Beyond gravity_tilt_max the deflection is the push's, not the weight's (a saturated motor).
   const double tilt_max = cfg.detection.gravity_tilt_max;
   const auto weight_tilt = [tilt_max](double a) { return std::clamp(a, -tilt_max, tilt_max); };
-  JointArray tilt{};
+  JointArray tilt{}, world{};
   for (std::size_t j = 0; j < kN; ++j) tilt[j] = weight_tilt(theta_err[j]);
   tilt[kHipPitch] = weight_tilt(theta_err[kKnee] + theta_err[kHipPitch]);
   for (std::size_t j = 0; j < kN; ++j) {
@@ -373,7 +375,8 @@ IntentEstimator::Impl::PushEstimate IntentEstimator::Impl::estimate_push(const J
     const JointInput& in = profile.inputs[j];
     if (!in.enabled) continue;
     if (have_holding && std::fabs(js.joints[j].commanded - q_cal[j]) > cfg.pose_tolerance) e.pose_moved = true;
-    const double force = in.gain * jm.sign * tau_ext / lever[j];
+    world[j] = in.gain * jm.sign * tau_ext;  // the external torque about the world axis
+    const double force = world[j] / lever[j];
     if (lateral_joint(j)) {
       fy_sum += force;
       wy += 1.0;
@@ -387,6 +390,20 @@ IntentEstimator::Impl::PushEstimate IntentEstimator::Impl::estimate_push(const J
     }
   }
   e.force = Vec2{wx > 0.0 ? fx_sum / wx : 0.0, wy > 0.0 ? fy_sum / wy : 0.0};
+  // The lean: W_j = (z_c - z_j) F_x + L for both pitch joints (axes at x = 0; L = -x_c F_z, the
+  // weight on the contact), so L = (l_knee W_hip - l_hip W_knee) / (l_knee - l_hip) whatever the
+  // push. A lean changes slowly: L is low-passed (the joints' different servo transients and
+  // the tremor stay out of it) and taken off both joints' torques before their forces are
+  // averaged. Not while a joint is driven past what its motor holds: its torque is capped there.
+  const bool saturated = std::fabs(theta_err[kKnee]) > tilt_max || std::fabs(theta_err[kHipPitch]) > tilt_max;
+  if (cfg.detection.separate_lean && profile.inputs[kKnee].enabled && profile.inputs[kHipPitch].enabled && wx > 0.0) {
+    const double lk = lever[kKnee], lh = lever[kHipPitch];
+    if (!saturated && dt > 0.0) {
+      const double lean = (lk * world[kHipPitch] - lh * world[kKnee]) / (lk - lh);
+      lean_torque += ema_alpha(dt, cfg.detection.lean_time_constant) * (lean - lean_torque);
+    }
+    e.force.x = (fx_sum - lean_torque / lk - lean_torque / lh) / wx;
+  }
   e.magnitude = norm(e.force);
   return e;
 }
@@ -488,7 +505,7 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   JointArray load{}, theta_raw{};
   joint_loads(dt, js, load, theta_raw);
   calibrate(now, js, load, theta_raw);
-  const PushEstimate push = estimate_push(js, load, theta_raw, out);
+  const PushEstimate push = estimate_push(dt, js, load, theta_raw, out);
   out.push_force = push.force;
   out.push_magnitude = push.magnitude;
   if (push.pose_moved && !pose_warned) {

@@ -52,6 +52,11 @@ void fields(V& v, DetectionConfig& c) {
   v.number("gravity_tilt_max", c.gravity_tilt_max, above(0.0, 0.5), "rad",
            "The weight's moment grows with the tilt up to this; beyond it a joint is driven past what its motor "
            "holds (a push at the torque limit), not tilted by its weight.");
+  v.flag("separate_lean", c.separate_lean,
+         "With knee and hip pitch both as inputs, solve the lean's moment from the pair (a lean on the contact "
+         "loads both with the same lever) and take it off both before averaging their forces.");
+  v.number("lean_time_constant", c.lean_time_constant, above(0.0, 10.0), "s",
+           "Low-pass of the lean's moment: a lean changes slowly, the servos' transients and the tremor fast.");
 }
 
 template <class V>

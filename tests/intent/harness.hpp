@@ -9,7 +9,6 @@
 
 namespace walkmate::intent::test {
 
-inline ContactPoint to_body(ContactPoint c) { return static_cast<ContactPoint>(static_cast<int>(c)); }
 
 struct Harness {
   body::BodyModel robot;
@@ -37,7 +36,7 @@ struct Harness {
     drain();
   }
 
-  body::Push push(Vec2 f, double lean = 0.0) const { return body::Push{to_body(profile.contact), f, lean, 0.0}; }
+  body::Push push(Vec2 f, double lean = 0.0) const { return body::Push{profile.contact, f, lean, 0.0}; }
 
   const IntentOutput& step(const body::Push& p) {
     robot.step(dt, p);

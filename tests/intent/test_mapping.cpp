@@ -187,3 +187,29 @@ TEST(IntentMapping, SpeedIsScaledToTheLimits) {
   EXPECT_LE(std::fabs(o.u_h.omega), h.config.limits.max_omega + 1e-9);
   EXPECT_GT(o.u_h.speed(), 0.2);
 }
+
+// A heavy leaner puts part of their weight on the contact as well as pushing it (issue 22,
+// class 3: the lean read as a backward push, 25-33 deg of direction error on back walks and the
+// neck walks standing still). Both pitch joints feel the lean with the same lever, so the push
+// is read from their difference.
+namespace {
+Vec2 leaning_push_estimate(const PatientProfile& p, bool separate_lean) {
+  IntentConfig c;
+  c.detection.separate_lean = separate_lean;
+  Harness h(p, c);
+  return h.hold({15.0, 0.0}, 2.0, 100.0).back().push_force;
+}
+}  // namespace
+
+TEST(IntentMapping, ALeanOnTheBackIsNotReadAsABackwardPush) {
+  const Vec2 separated = leaning_push_estimate(PatientProfile{}, true);
+  EXPECT_NEAR(separated.x, 15.0, 2.0);
+  // Averaging each joint's force reads the 100 N lean as a pull that cancels the push.
+  EXPECT_LT(leaning_push_estimate(PatientProfile{}, false).x, 5.0);
+}
+
+TEST(IntentMapping, ALeanOnTheNeckIsNotReadAsABackwardPush) {
+  const PatientProfile neck =
+      load_patient_profile(std::string(WALKMATE_SOURCE_DIR) + "/config/patients/neck_hemiplegic.yaml");
+  EXPECT_NEAR(leaning_push_estimate(neck, true).x, 15.0, 2.0);
+}

@@ -33,11 +33,12 @@ TEST(PatientProfile, ExampleFilesLoad) {
   EXPECT_FALSE(p.inputs[3].enabled || p.inputs[4].enabled);
   const PatientProfile n = load_patient_profile(dir + "neck_hemiplegic.yaml");
   EXPECT_EQ(n.contact, ContactPoint::neck);
-  // Forward from the head pitch, sideways from the hip roll (not the head yaw).
-  EXPECT_TRUE(n.inputs[static_cast<int>(JointId::head_pitch)].enabled);
+  // Forward from the knee and hip pitch, sideways from the hip roll (not the head joints).
+  EXPECT_TRUE(n.inputs[static_cast<int>(JointId::knee_pitch)].enabled);
+  EXPECT_TRUE(n.inputs[static_cast<int>(JointId::hip_pitch)].enabled);
   EXPECT_TRUE(n.inputs[static_cast<int>(JointId::hip_roll)].enabled);
+  EXPECT_FALSE(n.inputs[static_cast<int>(JointId::head_pitch)].enabled);
   EXPECT_FALSE(n.inputs[static_cast<int>(JointId::head_yaw)].enabled);
-  EXPECT_FALSE(n.inputs[0].enabled);
   EXPECT_DOUBLE_EQ(n.push_threshold, 3.0);
   const PatientProfile f = load_patient_profile(dir + "front_shoulders.yaml");
   EXPECT_TRUE(f.reversed);

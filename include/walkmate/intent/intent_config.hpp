@@ -52,6 +52,12 @@ struct DetectionConfig {
   /// about 0.05 rad); a joint driven further is a push stronger than its motor, whose current is
   /// at the torque limit: counting that deflection as weight would cancel the push.
   double gravity_tilt_max = 0.06;
+  /// A person who leans on the robot loads the contact downwards as well as pushing it. Both pitch
+  /// joints (knee, hip) feel the lean with the same lever (the contact's x) but the push with
+  /// levers that differ by the height between their axes: with both as inputs the lean's moment
+  /// is solved from the pair, low-passed, and taken off both before their forces are averaged.
+  bool separate_lean = true;
+  double lean_time_constant = 0.5;  ///< s: low-pass of the lean's moment (a lean changes slowly)
 };
 
 struct AdaptationConfig {
