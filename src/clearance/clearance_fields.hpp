@@ -45,6 +45,14 @@ void fields(V& v, LocalClearanceConfig& c) {
   v.number("resolution_m", c.resolution_m, in(0.01, 0.5), "m", "Cell size of the live window.");
   v.rule(c.size_m / c.resolution_m <= 1000.0, "size_m", c.size_m, "must be at most 1000 cells");
   v.number("hit_lifetime_s", c.hit_lifetime_s, above(0.0, 600.0), "s", "How long a live hit counts.");
+  v.number("unseen_hit_lifetime_s", c.unseen_hit_lifetime_s, above(0.0, 600.0), "s",
+           "How long a laser hit counts where no laser looks now (the rear wedge, the gaps between the lasers): "
+           "not seeing it again there is no evidence that it left.");
+  v.number("unseen_min_seen_s", c.unseen_min_seen_s, in(0.0, 600.0), "s",
+           "Only a hit the lasers saw in place this long is remembered where no laser looks: what stood still, "
+           "not a passer-by's legs.");
+  v.rule(c.unseen_hit_lifetime_s >= c.hit_lifetime_s, "unseen_hit_lifetime_s", c.unseen_hit_lifetime_s,
+         "must be >= hit_lifetime_s");
   v.flag("clear_along_beams", c.clear_along_beams, "Laser beams erase the live hits they pass through.");
   v.flag("use_sonars", c.use_sonars, "Sonar echoes mark their arc (60 deg cone) at the range.");
   v.flag("use_bumpers", c.use_bumpers, "A pressed bumper marks a hit just outside the shell at the bumper.");

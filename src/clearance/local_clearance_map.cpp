@@ -76,6 +76,7 @@ void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Foot
   mask_.assign(cells, 0);
   unmapped_mask_.assign(cells, 0);
   last_laser_stamp_.assign(static_cast<std::size_t>(kMaxLasers), kNever);
+  views_.assign(std::min(layout_.lasers.size(), static_cast<std::size_t>(kMaxLasers)), LaserView{});
   last_sonar_stamp_.assign(static_cast<std::size_t>(kMaxSonars), kNever);
   last_contact_stamp_ = kNever;
   field_.configure_window(n_, n_, res_, config.field_max_distance_m);
@@ -254,6 +255,9 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   for (std::size_t i = 0; i < lasers; ++i) {
     const Stamped<LaserFrame>& in = frame.lasers[i];
     const LaserSpec& spec = layout_.lasers[i];
+    const Pose2 map_T_view = map_T_base * spec.base_T_sensor;
+    views_[i] = LaserView{map_T_view.position(), {std::cos(map_T_view.yaw), std::sin(map_T_view.yaw)},
+                          std::cos(0.5 * spec.fov_rad), spec.range_max_m};
     if (!in.received() || !std::isfinite(in.stamp) || !(in.stamp > last_laser_stamp_[i])) continue;
     if (in.value.beam_count != spec.beam_count) {
       status = Status::input_invalid_laser;
@@ -337,7 +341,11 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
     for_each_held_in_row(hit_key_.data(), n_, gx0_, gy, [&](int i, std::size_t s) {
       const std::int64_t gx = gx0_ + i;
       const double age = now - hit_time_[s];
-      const bool hit = age <= config_.hit_lifetime_s;
+      const bool hit = age <= config_.hit_lifetime_s ||
+                       (hit_laser_[s] != 0 && age <= config_.unseen_hit_lifetime_s &&
+                        hit_time_[s] - first_seen_[s] >= config_.unseen_min_seen_s &&
+                        !seen_by_a_laser(anchor_ + Vec2{(static_cast<double>(gx) + 0.5) * res_,
+                                                        (static_cast<double>(gy) + 0.5) * res_}));
       live += hit ? 1 : 0;
       const bool prior = prior_row[i] != 0;
       out[i] = (hit || prior) ? 1 : 0;
@@ -353,6 +361,15 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   unmapped_count_ = unmapped;
   field_.set_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
   return status;
+}
+
+bool LocalClearanceMap::seen_by_a_laser(Vec2 p) const noexcept {
+  for (const LaserView& v : views_) {
+    const Vec2 d = p - v.origin;
+    const double r = norm(d);
+    if (r <= v.range_m && dot(d, v.axis) >= r * v.cos_half_fov) return true;
+  }
+  return false;
 }
 
 bool LocalClearanceMap::laser_hit(std::size_t slot, std::int64_t gx, std::int64_t gy, double max_age_s) const noexcept {

@@ -171,6 +171,52 @@ TEST(LocalClearanceMap, LaserHitsAppearDecayAndAreClearedByLaterBeams) {
   EXPECT_TRUE(local.clearance(p).beyond_range);
 }
 
+// What the lasers saw facing one way is still known when the base turns away from it: a hit
+// where no laser looks now (Pepper's rear wedge) counts for unseen_hit_lifetime_s; where a
+// laser looks, its beams renew or clear it as before.
+TEST(LocalClearanceMap, AHitWhereNoLaserLooksIsRememberedUntilALaserLooksAgain) {
+  Room room;
+  const SensorLayout layout = pepper_sensor_layout();
+  const LocalClearanceConfig cfg = no_sonar();
+  LocalClearanceMap local;
+  local.configure(cfg, Footprint{}, layout, &room.prior);
+  const Pose2 facing{0.0, 0.0, 0.0}, turned{0.0, 0.0, kPi};
+  // The unmapped wall 1 m ahead of the start (+x, map frame).
+  const auto wall_known = [&](const Pose2& p) { return local.sweep(p, {1.0, 0.0}, DirectionFrame::map, 2.0).hit; };
+  // Seen in place for unseen_min_seen_s (a moving person's legs would not be).
+  for (double t = 0.1; t < 0.25 + cfg.unseen_min_seen_s; t += 0.15) {
+    ASSERT_EQ(local.update(t, facing, simulate(room.world, layout, facing, t)), Status::ok);
+  }
+  ASSERT_TRUE(wall_known(turned));
+  // Turned round, the wall lies in the rear wedge: past hit_lifetime_s it is still there.
+  const double later = 0.7 + 0.5 * (cfg.hit_lifetime_s + cfg.unseen_hit_lifetime_s);
+  ASSERT_EQ(local.update(later, turned, simulate(room.world, layout, turned, later)), Status::ok);
+  EXPECT_TRUE(wall_known(turned)) << "forgotten where no laser looks";
+  // Past its own lifetime it goes.
+  const double gone = 0.8 + cfg.unseen_hit_lifetime_s;
+  ASSERT_EQ(local.update(gone, turned, simulate(room.world, layout, turned, gone)), Status::ok);
+  EXPECT_FALSE(wall_known(turned));
+  // Seen again, then the wall is taken away: facing it, the beams clear it at once.
+  ASSERT_EQ(local.update(gone + 0.1, facing, simulate(room.world, layout, facing, gone + 0.1)), Status::ok);
+  ASSERT_TRUE(wall_known(facing));
+  ASSERT_EQ(local.update(gone + 0.2, facing, simulate(room.prior, layout, facing, gone + 0.2)), Status::ok);
+  EXPECT_FALSE(wall_known(facing));
+  // Seen once only (a passer-by's legs sweep through), or with both lifetimes equal (the
+  // behaviour before), the wall is forgotten behind the base.
+  LocalClearanceMap glimpse;
+  glimpse.configure(cfg, Footprint{}, layout, &room.prior);
+  ASSERT_EQ(glimpse.update(0.1, facing, simulate(room.world, layout, facing, 0.1)), Status::ok);
+  ASSERT_EQ(glimpse.update(later, turned, simulate(room.world, layout, turned, later)), Status::ok);
+  EXPECT_FALSE(glimpse.sweep(turned, {1.0, 0.0}, DirectionFrame::map, 2.0).hit);
+  LocalClearanceConfig forgetful = cfg;
+  forgetful.unseen_hit_lifetime_s = forgetful.hit_lifetime_s;
+  LocalClearanceMap old;
+  old.configure(forgetful, Footprint{}, layout, &room.prior);
+  ASSERT_EQ(old.update(0.1, facing, simulate(room.world, layout, facing, 0.1)), Status::ok);
+  ASSERT_EQ(old.update(later, turned, simulate(room.world, layout, turned, later)), Status::ok);
+  EXPECT_FALSE(old.sweep(turned, {1.0, 0.0}, DirectionFrame::map, 2.0).hit);
+}
+
 TEST(LocalClearanceMap, UnmappedSweepSeesOnlyWhatTheMapLacksAndOnlyWhileSeen) {
   // The same wall, once unknown to the prior (a person standing there) and once in it.
   Room room;
@@ -223,6 +269,7 @@ TEST(LocalClearanceMap, HitsStayInPlaceWhileTheWindowRolls) {
   const SensorLayout layout = pepper_sensor_layout();
   LocalClearanceConfig cfg = no_sonar();
   cfg.hit_lifetime_s = 100.0;
+  cfg.unseen_hit_lifetime_s = 100.0;
   cfg.clear_along_beams = false;
   LocalClearanceMap local;
   local.configure(cfg, Footprint{}, layout, &room.prior);
@@ -284,7 +331,7 @@ TEST(LocalClearanceMap, RolledWindowEqualsAFreshOne) {
     double t = 0.0;
     for (const Pose2& p : path) {
       // Hits older than their lifetime are gone from both; the roll itself saw no beams.
-      t += cfg.hit_lifetime_s + 1.0;
+      t += cfg.unseen_hit_lifetime_s + 1.0;
       ASSERT_EQ(rolled.update(t - 0.5, p, SensorFrame{}), Status::ok);
       const SensorFrame seen = simulate(world, layout, p, t);
       ASSERT_EQ(rolled.update(t, p, seen), Status::ok);

@@ -86,6 +86,12 @@ clearance:
   resolution_m: 0.05
   # How long a live hit counts. (s, in (0, 600])
   hit_lifetime_s: 2
+  # How long a laser hit counts where no laser looks now (the rear wedge, the gaps between the
+  # lasers): not seeing it again there is no evidence that it left. (s, in (0, 600])
+  unseen_hit_lifetime_s: 10
+  # Only a hit the lasers saw in place this long is remembered where no laser looks: what stood
+  # still, not a passer-by's legs. (s, in [0, 600])
+  unseen_min_seen_s: 0.5
   # Laser beams erase the live hits they pass through.
   clear_along_beams: true
   # Sonar echoes mark their arc (60 deg cone) at the range.

@@ -32,6 +32,14 @@ struct LocalClearanceConfig {
   double size_m = 6.0;           ///< window side (m), default 6; centred on the robot
   double resolution_m = 0.05;    ///< cell size (m), default 0.05 (the maps' resolution)
   double hit_lifetime_s = 2.0;   ///< a live hit counts for this long (s), default 2
+  /// A laser hit where no laser looks now (Pepper's rear wedge, the gaps between its lasers, out
+  /// of range) that stood still while seen counts this long instead (s), default 10: not seeing it again there is no
+  /// evidence that it left, and what was seen facing one way must still be known when the base
+  /// turns or reverses past it. Where a laser looks, its beams clear or renew the hit.
+  double unseen_hit_lifetime_s = 10.0;
+  /// ... for a hit the lasers saw in place for at least this long (s), default 0.5: what stood
+  /// still is remembered, a passer-by's legs that swept through a cell are not.
+  double unseen_min_seen_s = 0.5;
   bool clear_along_beams = true; ///< laser beams erase live hits they pass through, default true
   bool use_sonars = true;        ///< sonar echoes mark their arc (60 deg cone) at the range, default true
   bool use_bumpers = true;       ///< a pressed bumper marks a hit just outside the shell at the bumper, default true
@@ -159,6 +167,13 @@ class LocalClearanceMap {
   std::int64_t prior_gx0_ = 0, prior_gy0_ = 0;
   bool prior_window_valid_ = false;
   std::vector<double> last_laser_stamp_, last_sonar_stamp_;
+  // Where each laser looks this update (map frame), for unseen_hit_lifetime_s.
+  struct LaserView {
+    Vec2 origin, axis;
+    double cos_half_fov = 1.0, range_m = 0.0;
+  };
+  std::vector<LaserView> views_;
+  bool seen_by_a_laser(Vec2 map_point) const noexcept;
   double last_contact_stamp_ = 0.0;
   DistanceField field_;
   // Made at configure() when clearance_solver is fcl; immutable after, so copies may share it.
