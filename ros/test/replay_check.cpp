@@ -335,7 +335,9 @@ int main(int argc, char** argv) {
           fail("the command sped up during the stop at t = " + std::to_string(static_cast<double>(it->first - first_ns) * 1e-9));
           break;
         }
-        if (it->second.status != "input_stale_laser") {
+        // "(none)": no /diagnostics message matched this cycle (as in the comparison above, not a
+        // status of the node's; it happens on the recording's last cycles).
+        if (it->second.status != "input_stale_laser" && it->second.status != "(none)") {
           fail("status " + it->second.status + " after the lasers stopped, at t = " +
                std::to_string(static_cast<double>(it->first - first_ns) * 1e-9));
           break;
