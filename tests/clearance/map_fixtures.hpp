@@ -5,9 +5,30 @@
 #include <limits>
 #include <string>
 
+#include "walkmate/core/sensor_data.hpp"
+#include "walkmate/core/sensor_layout.hpp"
 #include "walkmate/map/occupancy_grid.hpp"
 
 namespace walkmate::test {
+
+// Ranges a laser of `layout` would measure at map_T_base in `world` (march in 5 mm steps).
+inline SensorFrame simulate(const OccupancyGrid& world, const SensorLayout& layout, const Pose2& map_T_base, double stamp) {
+  SensorFrame f;
+  for (std::size_t i = 0; i < layout.lasers.size(); ++i) {
+    const LaserSpec& s = layout.lasers[i];
+    const Pose2 m = map_T_base * s.base_T_sensor;
+    f.lasers[i].stamp = stamp;
+    f.lasers[i].value.beam_count = s.beam_count;
+    for (int b = 0; b < s.beam_count; ++b) {
+      const double a = m.yaw + s.beam_angle(b);
+      double r = s.range_min_m;
+      while (r < s.range_max_m && world.at_world(m.position() + Vec2{std::cos(a), std::sin(a)} * r) != Cell::occupied) r += 0.005;
+      f.lasers[i].value.ranges[static_cast<std::size_t>(b)] = static_cast<float>(std::min(r, s.range_max_m));
+    }
+  }
+  return f;
+}
+
 
 inline OccupancyGrid load_map(const std::string& name) {
   return load_map_server(std::string(WALKMATE_MAPS_DIR) + "/" + name + ".yaml");
