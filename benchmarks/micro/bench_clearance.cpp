@@ -212,6 +212,21 @@ void BM_DistanceFieldUpdateRegion(benchmark::State& state) {
 }
 BENCHMARK(BM_DistanceFieldUpdateRegion)->Unit(benchmark::kMillisecond);
 
+// One iteration's per-query times -> its median and 99th percentile (us is reordered).
+void medians_and_p99s(std::vector<double>& us, std::vector<double>& medians, std::vector<double>& p99s) {
+  std::sort(us.begin(), us.end());
+  medians.push_back(us[us.size() / 2]);
+  p99s.push_back(us[us.size() * 99 / 100]);
+}
+
+// The counters: the median over the iterations of each one's median and 99th percentile.
+void report_median_and_p99(benchmark::State& state, std::vector<double>& medians, std::vector<double>& p99s) {
+  std::sort(medians.begin(), medians.end());
+  std::sort(p99s.begin(), p99s.end());
+  state.counters["median_us"] = medians[medians.size() / 2];
+  state.counters["p99_us"] = p99s[p99s.size() / 2];
+}
+
 // Per-pose timing over the whole pose set (one iteration = all 512 poses, each timed alone):
 // the counters give the median and the 99th percentile of a single query in microseconds.
 template <class Query>
@@ -225,14 +240,9 @@ void per_pose_stats(benchmark::State& state, Query&& query) {
       query(s.poses[i]);
       us[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     }
-    std::sort(us.begin(), us.end());
-    medians.push_back(us[us.size() / 2]);
-    p99s.push_back(us[us.size() * 99 / 100]);
+    medians_and_p99s(us, medians, p99s);
   }
-  std::sort(medians.begin(), medians.end());
-  std::sort(p99s.begin(), p99s.end());
-  state.counters["median_us"] = medians[medians.size() / 2];
-  state.counters["p99_us"] = p99s[p99s.size() / 2];
+  report_median_and_p99(state, medians, p99s);
 }
 
 void BM_PerPose_RawFclOctreeDistance(benchmark::State& state) {
@@ -357,14 +367,9 @@ void per_pose_live(benchmark::State& state, ClearanceSolver solver) {
       benchmark::DoNotOptimize(live.local.clearance(live.poses[k]));
       us[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     }
-    std::sort(us.begin(), us.end());
-    medians.push_back(us[us.size() / 2]);
-    p99s.push_back(us[us.size() * 99 / 100]);
+    medians_and_p99s(us, medians, p99s);
   }
-  std::sort(medians.begin(), medians.end());
-  std::sort(p99s.begin(), p99s.end());
-  state.counters["median_us"] = medians[medians.size() / 2];
-  state.counters["p99_us"] = p99s[p99s.size() / 2];
+  report_median_and_p99(state, medians, p99s);
 }
 void BM_PerPose_LiveWindowClearance_Fcl(benchmark::State& state) { per_pose_live(state, ClearanceSolver::fcl); }
 BENCHMARK(BM_PerPose_LiveWindowClearance_Fcl)->Unit(benchmark::kMillisecond)->Iterations(20);

@@ -81,18 +81,15 @@ GuardOutcome guard_blind_lead(GuardScene& s, Twist2& proposed) noexcept {
 // The mapped walls stay the planner's and the blend's: no false stops there.
 bool stop_zone_holds(bool holding, const GuardScene& s, const Twist2& proposed) noexcept {
   constexpr double kAppearedS = 1.0;
-  const ControlLoopConfig& loop = s.config.planner.control;
-  const MotionLimits& limits = s.config.planner.limits;
-  if (loop.stop_zone_time_s <= 0.0) return false;
-  const double v = std::min(limits.max_speed, std::max(norm(proposed.linear()), norm(s.u_h.linear())));
-  const double zone = stopping_zone_m(v, loop.stop_zone_time_s, loop.stop_distance_m, limits.max_accel);
+  if (s.config.planner.control.stop_zone_time_s <= 0.0) return false;
+  const double zone = stop_zone_lane_m(s.config.planner, std::max(norm(proposed.linear()), norm(s.u_h.linear())));
   if (holding) {
     const Vec2 along = norm(s.u_h.linear()) > 1e-3 ? s.u_h.linear() : proposed.linear();
     return norm(along) > 1e-3 && s.clearance.sweep_unmapped(s.map_T_base, along, DirectionFrame::base, zone).hit;
   }
   if (!(norm(proposed.linear()) > 1e-3)) return false;
   const SweepResult lane = s.clearance.sweep_unmapped(s.map_T_base, proposed.linear(), DirectionFrame::base, zone);
-  return lane.hit && s.clearance.unmapped_age(lane.obstacle_point, 0.15) < kAppearedS;
+  return lane.hit && s.clearance.unmapped_age(lane.obstacle_point, kStopZoneObstacleRadiusM) < kAppearedS;
 }
 
 GuardOutcome guard_stop_zone(GuardScene& s, Twist2& proposed) noexcept {

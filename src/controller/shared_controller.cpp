@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controller/approach_limit.hpp"
 #include "controller/intent_source.hpp"
 #include "controller/motion_guards.hpp"
 #include "controller/step_status.hpp"
@@ -90,7 +91,7 @@ double SharedController::Impl::nearest_obstacle(const StepInput& in, const Pose2
 KeepOff SharedController::Impl::wall_limit(double d, const Vec2& n_base) const noexcept {
   if (!(d < 1e9)) return KeepOff{};
   const double room = std::max(0.0, d - config.planner.control.stop_distance_m);
-  return KeepOff{n_base, std::sqrt(2.0 * config.planner.limits.max_accel * room)};
+  return KeepOff{n_base, speed_for_room_mps(room, 0.0, config.planner.limits.max_accel)};
 }
 
 // Tells the planner's worker where the base is and what the person wants, and takes its newest

@@ -7,6 +7,9 @@
 // where the footprint's lane holds no unmapped obstacle, the hold lifts and the blend leads
 // round. Where the corridor offers no such lane the hold stays: `way_blocked`, for the therapist.
 // Something that moves again (a person walking on) is seen afresh and stops the base again.
+#include <algorithm>
+
+#include "controller/approach_limit.hpp"
 #include "walkmate/clearance/local_clearance_map.hpp"
 #include "walkmate/control/planner_config.hpp"
 #include "walkmate/core/geometry.hpp"
@@ -17,6 +20,16 @@ namespace walkmate {
 /// as static: longer than a person who steps into the way stands there (the stop must hold for
 /// them, tests/reliability/test_stop_behaviour.cpp), well below the minutes a held base stood.
 inline constexpr double kStaticObstacleS = 10.0;
+
+/// The hits round a lane's first contact point that count as the obstacle met there (m).
+inline constexpr double kStopZoneObstacleRadiusM = 0.15;
+
+/// The stop zone's lane (m) for a motion at speed v (capped at max_speed): stopping_zone_m()
+/// with the loop's stop_zone_time_s. The stop zone and the way round measure the same lane.
+inline double stop_zone_lane_m(const PlannerConfig& pc, double v) noexcept {
+  return stopping_zone_m(std::min(pc.limits.max_speed, v), pc.control.stop_zone_time_s, pc.control.stop_distance_m,
+                         pc.limits.max_accel);
+}
 
 /// True when the hold of the stop zone (pushed along u_h, base frame) should lift for the
 /// corridor's suggestion u_c (base frame; corridor_valid false: there is none). noexcept and

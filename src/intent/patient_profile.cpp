@@ -59,8 +59,8 @@ PatientProfile parse_patient_profile(const std::string& text, const std::string&
   if (version != 1) f.fail("version", std::to_string(version), "only version 1 is known");
   PatientProfile p;
   p.name = f.text("name", p.name);
-  const std::string contact = f.choice("contact", "back", {"back", "front_shoulders", "neck"});
-  p.contact = contact == "back" ? ContactPoint::back : contact == "neck" ? ContactPoint::neck : ContactPoint::front_shoulders;
+  // choice() accepts only these names, so the parse always succeeds.
+  p.contact = *contact_from_string(f.choice("contact", "back", {"back", "front_shoulders", "neck"}));
   p.reversed = f.choice("orientation", "normal", {"normal", "reversed"}) == "reversed";
   p.backward = f.flag("backward", p.backward);
   p.east_west = f.choice("east_west", "rotation", {"rotation", "lateral"}) == "lateral" ? EastWest::lateral : EastWest::rotation;

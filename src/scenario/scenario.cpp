@@ -93,8 +93,8 @@ UserSpec read_user(const yaml::Fields& f, const std::string& scenario_path, yaml
     if (f.has("speed")) u.speed = f.number_in("speed", 0.01, 2.0);
   });
   problems.check([&] {
-    const std::string contact = f.choice("contact", "back", {"back", "front_shoulders", "neck"});
-    u.contact = contact == "back" ? ContactPoint::back : contact == "neck" ? ContactPoint::neck : ContactPoint::front_shoulders;
+    // choice() accepts only these names, so the parse always succeeds.
+    u.contact = *contact_from_string(f.choice("contact", "back", {"back", "front_shoulders", "neck"}));
   });
   problems.check([&] {
     if (auto s = f.optional_map("start")) u.start = read_point(*s);
@@ -268,8 +268,7 @@ Scenario read_scenario(const yaml::Fields& f, const std::string& path, yaml::Pro
   });
   problems.check([&] { s.start = read_pose(f.map("start"), false); });
   problems.check([&] {
-    const std::string mode = f.choice("mode", {"assisted", "non_assisted", "follow"});
-    s.mode = mode == "assisted" ? ControlMode::assisted : mode == "follow" ? ControlMode::follow : ControlMode::non_assisted;
+    s.mode = *control_mode_from_string(f.choice("mode", {"assisted", "non_assisted", "follow"}));
   });
   read_entries(f, "route", problems, [&](const yaml::Fields& p) { s.route.push_back(read_point(p)); });
   problems.check([&] { s.goal_tolerance = f.number_in("goal_tolerance", 0.5, 0.01, 100.0); });
