@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "walkmate/core/error.hpp"
+#include "core/braking.hpp"
 #include "follow/follow_fields.hpp"
 
 namespace walkmate {
@@ -153,10 +154,9 @@ double FollowTarget::allowed_toward(double d) const noexcept {
   // before the edge, none inside it. Alone with the person the edge is the band's: a walk that
   // ends while the base catches up on its place ahead, slid toward the person off a wall,
   // would otherwise end with it cut in beside them. With passers-by near, the blend needs the
-  // room down to the proxemic minimum to slide aside for them (held at the band's edge, crowd
-  // walks lost the person, and Willow walks ran into passers-by).
+  // room down to the proxemic minimum to slide aside for them.
   const double edge = passers_by_near_ ? config_.proxemic_min_m : config_.band_min_m;
-  return std::min(limits_.max_speed, std::sqrt(2.0 * limits_.max_accel * std::max(0.0, d - edge)));
+  return std::min(limits_.max_speed, speed_for_room_mps(std::max(0.0, d - edge), 0.0, limits_.max_accel));
 }
 
 bool FollowTarget::proxemic_limit(const Pose2& map_T_base, const FollowedPerson& target, Vec2& toward_map, double& allowed) const noexcept {

@@ -70,8 +70,8 @@ struct FollowConfig {
   double proxemic_horizon_s = 3.0;
   /// The guard gives way to a passer-by only while they walk at the robot at least this fast
   /// (m/s): slower ones (a crowd milling round the robot) are obstacles the blend keeps its
-  /// stop distance from, and yielding to each of them walked the robot away from the person it
-  /// follows (3 of the default suite's 6 crowd walks lost the person).
+  /// stop distance from, and yielding to each of them would walk the robot away from the person
+  /// it follows.
   double passer_by_yield_speed_mps = 0.3;
   /// Proportional gain of the pull toward the place (1/s).
   double position_gain = 0.8;
@@ -94,8 +94,7 @@ struct FollowConfig {
   double travel_view_rad = 0.349066;
   /// The turn toward the travel direction starts at travel_view_min_speed and is whole from
   /// travel_view_full_speed up (m/s), in proportion between: the blind gaps matter at walking
-  /// pace (every Willow contact came at 0.3-0.35 m/s), and turning at creeping speeds beside
-  /// walls made the corner walk end out of the band more often (22 of 30 successes against 28).
+  /// pace, and turning at creeping speeds beside walls takes the base out of the band.
   double travel_view_min_speed_mps = 0.15;
   double travel_view_full_speed_mps = 0.3;
   /// The person counts as stopped below stop_speed and as walking again above walk_speed (m/s;
