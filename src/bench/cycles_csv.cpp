@@ -19,7 +19,8 @@ constexpr const char* kHeader =
     "t_s,x_m,y_m,yaw_rad,speed_mps,command_vx_mps,command_vy_mps,command_wz_radps,push_fx_n,push_fy_n,"
     "push_n,compliance,clearance_m,clearance_estimate_m,contact,status,person_distance_m,"
     "push_estimate_fx_n,push_estimate_fy_n,intent_vx_mps,intent_vy_mps,intent_wz_radps,active_constraint,"
-    "corridor_valid,corridor_vx_mps,corridor_vy_mps,nearest";
+    "corridor_valid,corridor_vx_mps,corridor_vy_mps,nearest,carrot_x_m,carrot_y_m,obstacle_dir_x,obstacle_dir_y,"
+    "wanted_vx_mps,wanted_vy_mps";
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -38,12 +39,13 @@ std::string cycles_csv_text(const sim::RunLog& log) {
   char line[512];
   for (const sim::StepRecord& r : log.steps) {
     std::snprintf(line, sizeof line,
-                  "%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%.3f,%.3f,%.3f,%d,%s,%.3f,%.1f,%.1f,%.3f,%.3f,%.3f,%s,%d,%.3f,%.3f,%s\n", r.t,
+                  "%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%.3f,%.3f,%.3f,%d,%s,%.3f,%.1f,%.1f,%.3f,%.3f,%.3f,%s,%d,%.3f,%.3f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", r.t,
                   r.pose.x, r.pose.y, r.pose.yaw, norm(r.velocity_map), r.command.vx, r.command.vy,
                   r.command.omega, r.push_force.x, r.push_force.y, norm(r.push_force), r.compliance, r.clearance,
                   r.clearance_estimate, r.contact ? 1 : 0, to_string(r.status), r.person_distance, r.push_estimate.x,
                   r.push_estimate.y, r.intent.vx, r.intent.vy, r.intent.omega, to_string(r.active_constraint),
-                  r.corridor_valid ? 1 : 0, r.corridor_suggestion.vx, r.corridor_suggestion.vy, sim::to_string(r.nearest));
+                  r.corridor_valid ? 1 : 0, r.corridor_suggestion.vx, r.corridor_suggestion.vy, sim::to_string(r.nearest), r.corridor_carrot.x,
+                  r.corridor_carrot.y, r.obstacle_direction.x, r.obstacle_direction.y, r.wanted_velocity.x, r.wanted_velocity.y);
     out += line;
   }
   return out;

@@ -24,8 +24,10 @@ IntentReading PushSource::read(const StepInput& in, const Pose2& /*map_T_base*/,
   return r;
 }
 
-Twist2 PushSource::suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading) const noexcept {
-  return suggest(corridor, map_T_base, reading.pace_mps);
+bool PushSource::suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
+                            Twist2& u_c) const noexcept {
+  u_c = suggest(corridor, map_T_base, reading.pace_mps);
+  return true;
 }
 
 // Follow mode walks among people the tracker knows, also where the lasers do not see them
@@ -81,7 +83,8 @@ IntentReading FollowSource::read(const StepInput& in, const Pose2& map_T_base, b
 // side laser). Otherwise the corridor's carrot, a point on the straight line to where the place
 // was, would only lag the moving place. The detour keeps the law's distance to the person (only
 // a component toward them is removed, so going round them stays).
-Twist2 FollowSource::suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading) const noexcept {
+bool FollowSource::suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
+                              Twist2& u_c) const noexcept {
   constexpr double kDetourM = 0.15;
   const Twist2& u_h = reading.u_h;
   const double pace = follower_.law().diagnostics().pace_mps;
@@ -95,7 +98,8 @@ Twist2 FollowSource::suggestion(const Corridor& corridor, const Pose2& map_T_bas
       along = Twist2{dir.x * pace, dir.y * pace, u_h.omega};
     }
   }
-  return follower_.keep_off_person(map_T_base, along);
+  u_c = follower_.keep_off_person(map_T_base, along);
+  return true;
 }
 
 bool FollowSource::keep_off(const Pose2& map_T_base, Vec2& toward, double& allowed) const noexcept {

@@ -64,7 +64,8 @@ struct SharedController::Impl {
   bool plans() const noexcept { return config.use_planner && prior != nullptr; }
   double nearest_obstacle(const StepInput& in, const Pose2& map_T_base, bool pose_ok, Vec2& n_base) noexcept;
   KeepOff wall_limit(double d, const Vec2& n_base) const noexcept;
-  bool corridor_suggestion(const StepInput& in, const Pose2& map_T_base, const IntentReading& want, Twist2& u_c) noexcept;
+  bool corridor_suggestion(const StepInput& in, const Pose2& map_T_base, const IntentReading& want, Twist2& u_c,
+                           Vec2& carrot_map) noexcept;
   Twist2 blend(const IntentReading& want, const Twist2& u_c, double d, const Vec2& n_base, const SafetyVerdict& verdict,
                const Pose2& map_T_base, bool pose_ok, StepOutput& out, StatusVotes& votes) noexcept;
 };
@@ -95,9 +96,10 @@ KeepOff SharedController::Impl::wall_limit(double d, const Vec2& n_base) const n
 }
 
 // Tells the planner's worker where the base is and what the person wants, and takes its newest
-// corridor; true with the corridor's suggestion in u_c (base frame).
+// corridor; true with the corridor's suggestion in u_c (base frame) when it leads this reading. The
+// corridor's carrot (map frame) goes to the diagnostics whenever there is a corridor.
 bool SharedController::Impl::corridor_suggestion(const StepInput& in, const Pose2& map_T_base, const IntentReading& want,
-                                                 Twist2& u_c) noexcept {
+                                                 Twist2& u_c, Vec2& carrot_map) noexcept {
   PlanRequest request{map_T_base, map_T_base.rotate_vector(want.u_h.linear()), in.now};
   request.has_goal = want.has_goal;
   request.goal = want.goal;
@@ -111,8 +113,9 @@ bool SharedController::Impl::corridor_suggestion(const StepInput& in, const Pose
   }
   details.planner_status = planner.status();
   if (!planner.latest(corridor)) return false;
-  u_c = source->suggestion(corridor, map_T_base, want);
-  return true;
+  CorridorProjection pr;
+  if (project(corridor, map_T_base.position(), pr)) carrot_map = carrot(corridor, pr).position();
+  return source->suggestion(corridor, map_T_base, want, u_c);
 }
 
 // R_c(d) |u - u_h|^2 + (1 - R_c(d)) |u - u_c|^2 + smoothing, under the hard limits and the
@@ -234,10 +237,11 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   // next cycle: this one's verdict is taken).
   if (want.latch_reset_asked) m.safety.reset_bumper_latch();
 
-  // 4. The corridor's suggestion u_c; without a corridor, the push's safe part.
+  // 4. The corridor's suggestion u_c; without a corridor that leads, the push's safe part.
   Twist2 u_c;
+  Vec2 carrot_map;
   const bool corridor_valid =
-      m.plans() && pose_ok && want.wants_corridor && m.corridor_suggestion(in, map_T_base, want, u_c);
+      m.plans() && pose_ok && want.wants_corridor && m.corridor_suggestion(in, map_T_base, want, u_c, carrot_map);
   if (!corridor_valid) {
     u_c = safe_part(want.u_h, n_base);
     if (m.plans() && stage_of(m.details.planner_status) == 4) votes.corridor = Status::no_corridor;
@@ -292,6 +296,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
   out.followed_person = want.followed;
   out.corridor_suggestion = u_c;
   out.corridor_valid = corridor_valid;
+  out.corridor_carrot = carrot_map;
   if (command.is_zero() && !proposed.is_zero() && out.active_constraint == ActiveConstraint::none) {
     out.active_constraint = ActiveConstraint::stop;
   }

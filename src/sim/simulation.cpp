@@ -187,6 +187,8 @@ RunLog Simulation::run(Controller& controller) const {
     r.active_constraint = out.active_constraint;
     r.corridor_valid = out.corridor_valid;
     r.corridor_suggestion = out.corridor_suggestion;
+    r.corridor_carrot = out.corridor_carrot;
+    r.obstacle_direction = out.obstacle_direction;
     r.compliance = out.compliance;
     r.clearance_estimate = out.clearance_m;
     r.clearance = truth.distance;

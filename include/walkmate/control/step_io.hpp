@@ -66,7 +66,8 @@ struct StepOutput {
   double push_force_n = 0.0;     ///< estimated push magnitude (N), 0 in follow mode
   Vec2 push_force;               ///< estimated planar push at the contact (base frame, N)
   Twist2 corridor_suggestion;    ///< u_c, the corridor's suggested motion
-  bool corridor_valid = false;
+  bool corridor_valid = false;   ///< u_c is the corridor's lead (else the push's safe part)
+  Vec2 corridor_carrot;          ///< map frame: the corridor's carrot, while there is a corridor
   ActiveConstraint active_constraint = ActiveConstraint::none;
   Fallback fallback = Fallback::none;
   int solver_evaluations = 0;

@@ -57,6 +57,8 @@ struct StepRecord {
   ActiveConstraint active_constraint = ActiveConstraint::none;  ///< what shaped the command
   bool corridor_valid = false;  ///< the controller had a corridor this cycle
   Twist2 corridor_suggestion;   ///< the corridor's (or the safe push's) suggestion (base frame)
+  Vec2 corridor_carrot;         ///< the corridor's carrot (map), (0,0) without a corridor
+  Vec2 obstacle_direction;      ///< the controller's unit vector toward the nearest obstacle (base frame)
   double compliance = 1.0;      ///< R_c the controller used
   double clearance_estimate = 0.0;  ///< the controller's own clearance
   double clearance = 0.0;       ///< true clearance of the footprint (m)
