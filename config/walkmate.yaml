@@ -428,6 +428,9 @@ planning:
   planner: rrt_connect
   # Hard budget of one planning call. (s, in (0, 10])
   time_budget: 0.01
+  # Simulation: the budget is counted in footprint checks of this cost, not wall time. (s, in (0,
+  # 1])
+  inline_check_cost: 4e-06
   # RRTConnect's maximum extension; 0 lets OMPL choose. (m, >= 0)
   planner_range: 2
   # Seed of the sampler; 0 keeps OMPL's time-based seed. ([0, 4294967295])

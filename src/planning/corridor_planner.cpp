@@ -61,7 +61,7 @@ struct CorridorPlanner::Impl {
   std::size_t next_route_point = 0;
   Corridor current;               // the corridor last published (size 0: none)
   std::vector<Pose2> current_path;
-  Clock::time_point last_failure{};
+  double last_failure_stamp = -1e300;  // step time of the last failed plan (s)
   Vec2 failed_goal{1e300, 1e300};  // goal mode: the goal of the last failed plan
   std::uint64_t sequence = 0;
 
@@ -77,8 +77,9 @@ struct CorridorPlanner::Impl {
     bool map = false, live = false, invalid = false, intent = false;
   };
   void count_plan(bool ok, PlanCause why, double planning_time);
-  /// After a failure the worker waits this long before it retries unprompted.
-  bool failed_recently() const { return Clock::now() - last_failure < std::chrono::milliseconds(250); }
+  /// After a failure the worker waits 0.25 s of step time before it retries unprompted (step
+  /// time, not the wall clock: a simulated run retries at the same moments however fast it runs).
+  bool failed_recently(double stamp) const { return stamp - last_failure_stamp < 0.25; }
 };
 
 namespace {
@@ -154,6 +155,7 @@ void CorridorPlanner::start() {
 void CorridorPlanner::start_inline() {
   if (!impl_->configured) throw std::logic_error("CorridorPlanner::start_inline before configure()");
   if (running()) throw std::logic_error("CorridorPlanner::start_inline while the worker runs");
+  impl_->planner.measure_budget_in_work();
   prepare_first_map();
 }
 
@@ -355,14 +357,14 @@ void CorridorPlanner::Impl::iterate_goal(CorridorPlanner& owner, const PlanReque
   CorridorProjection pr;
   if (!replan && project(current, base, pr) && std::fabs(pr.lateral) > config.max_deviation) replan = true;
   if (!replan) return;
-  if (current.size == 0 && !invalid && failed_recently() && norm(failed_goal - req.goal.position()) <= config.goal_replan_distance) {
+  if (current.size == 0 && !invalid && failed_recently(req.stamp) && norm(failed_goal - req.goal.position()) <= config.goal_replan_distance) {
     return;  // after a failure, retry when the goal moved or 0.25 s later
   }
   PlannedPath path = planner.plan(req.map_T_base, req.goal);
   const bool ok = path.status == Status::ok;
   count_plan(ok, {map_touches, live_touches && !map_touches, invalid, false}, path.planning_time);
   if (!ok) {
-    last_failure = Clock::now();
+    last_failure_stamp = req.stamp;
     failed_goal = req.goal.position();
   }
   publish(owner, ok ? Status::ok : path.status, ok ? &path : nullptr, req.goal, false);
@@ -439,7 +441,7 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
   facts.map_touches = map_changed && touches;
   facts.live_touches = live_touches;
   facts.push_mps = push;
-  facts.failed_recently = failed_recently();
+  facts.failed_recently = failed_recently(req.stamp);
   CorridorProjection pr;
   if (facts.has_corridor && project(current, base, pr)) {
     facts.projected = true;
@@ -469,7 +471,7 @@ void CorridorPlanner::Impl::iterate(CorridorPlanner& owner, const PlanRequest& r
   count_plan(ok, {map_changed && touches, live_touches && !(map_changed && touches) && !keep, invalid, intent_turned},
              path.planning_time);
   if (keep) return;  // the current corridor is still valid and about as short
-  if (!ok) last_failure = Clock::now();
+  if (!ok) last_failure_stamp = req.stamp;
   publish(owner, ok ? Status::ok : path.status, ok ? &path : nullptr, goal, final_goal);
 }
 

@@ -45,6 +45,7 @@ double FootprintValidity::clearance_lower_bound(Vec2 p) const noexcept {
 }
 
 bool FootprintValidity::valid(const Pose2& map_T_base) const noexcept {
+  if (checks_ != nullptr) ++*checks_;
   const double d = distance(map_T_base.position());
   if (d >= circumscribed_ + margin_) return true;
   if (d < inscribed_ + margin_) return false;
@@ -66,6 +67,7 @@ bool FootprintValidity::polygon_clear(const Pose2& map_T_base) const noexcept {
 }
 
 double FootprintValidity::slack(const Pose2& map_T_base) const noexcept {
+  if (checks_ != nullptr) ++*checks_;
   const double d = distance(map_T_base.position());
   if (d >= circumscribed_ + margin_) return d - circumscribed_ - margin_;
   if (d < inscribed_ + margin_) return -1.0;

@@ -10,6 +10,7 @@
 // With a LiveOverlay set, "field distance" is min(prior field, live overlay) and the exact band
 // check asks both the prior's FootprintClearance and the overlay's.
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "walkmate/clearance/distance_field.hpp"
@@ -28,6 +29,9 @@ class FootprintValidity {
 
   /// The live obstacles on top of the field (nullptr: none); must outlive this object.
   void set_live(const LiveOverlay* live) noexcept { live_ = live != nullptr && !live->empty() ? live : nullptr; }
+  /// Every valid() and slack() adds one to *counter (nullptr: not counted): the work a
+  /// simulated run's planning budget is measured in (planning_clock.hpp).
+  void count_checks_into(std::uint64_t* counter) noexcept { checks_ = counter; }
   /// Distance from p to the nearest obstacle, prior or live (a lower bound, m).
   double distance(Vec2 p) const noexcept {
     const double d = field_->distance(p);
@@ -57,6 +61,7 @@ class FootprintValidity {
   const DistanceField* field_ = nullptr;
   const FootprintClearance* exact_ = nullptr;
   const LiveOverlay* live_ = nullptr;
+  std::uint64_t* checks_ = nullptr;
   double margin_ = 0.0, circumscribed_ = 0.0, inscribed_ = 0.0;
   double sample_slack_ = 0.0;            // half the boundary sample spacing
   std::vector<Vec2> boundary_samples_;   // base frame, spacing <= half a field cell

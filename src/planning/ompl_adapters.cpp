@@ -88,4 +88,56 @@ ob::Cost ClearanceCostObjective::stateCost(const ob::State* s) const {
   return ob::Cost(weight_ * std::max(0.0, 1.0 - std::max(0.0, c) / preferred_));
 }
 
+namespace {
+
+const ob::RealVectorBounds& xy_bounds(const ob::StateSpace* space) {
+  return space->as<ob::SE2StateSpace>()->getBounds();
+}
+
+double wrap_so2(double yaw) {
+  // OMPL's SO2 range is [-pi, pi).
+  yaw = std::remainder(yaw, 2.0 * kPi);
+  return yaw >= kPi ? -kPi : yaw;
+}
+
+}  // namespace
+
+SeededSE2Sampler::SeededSE2Sampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::StateSampler(space) {
+  if (seed != 0) rng_.setLocalSeed(seed);
+}
+
+void SeededSE2Sampler::sampleUniform(ob::State* state) {
+  const ob::RealVectorBounds& b = xy_bounds(space_);
+  auto* s = state->as<ob::SE2StateSpace::StateType>();
+  s->setXY(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]));
+  s->setYaw(rng_.uniformReal(-kPi, kPi));
+}
+
+void SeededSE2Sampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+  const ob::RealVectorBounds& b = xy_bounds(space_);
+  const auto* n = near->as<ob::SE2StateSpace::StateType>();
+  auto* s = state->as<ob::SE2StateSpace::StateType>();
+  const double x = rng_.uniformReal(std::max(b.low[0], n->getX() - distance), std::min(b.high[0], n->getX() + distance));
+  const double y = rng_.uniformReal(std::max(b.low[1], n->getY() - distance), std::min(b.high[1], n->getY() + distance));
+  s->setXY(x, y);
+  s->setYaw(distance >= kPi ? rng_.uniformReal(-kPi, kPi) : wrap_so2(n->getYaw() + rng_.uniformReal(-distance, distance)));
+}
+
+void SeededSE2Sampler::sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) {
+  const ob::RealVectorBounds& b = xy_bounds(space_);
+  const auto* m = mean->as<ob::SE2StateSpace::StateType>();
+  auto* s = state->as<ob::SE2StateSpace::StateType>();
+  s->setXY(std::clamp(rng_.gaussian(m->getX(), std_dev), b.low[0], b.high[0]),
+           std::clamp(rng_.gaussian(m->getY(), std_dev), b.low[1], b.high[1]));
+  s->setYaw(wrap_so2(rng_.gaussian(m->getYaw(), std_dev)));
+}
+
+void seed_samplers(ob::SE2StateSpace& space, unsigned long seed) {
+  if (seed == 0) return;
+  auto made = std::make_shared<std::uint_fast32_t>(0);
+  space.setStateSamplerAllocator([seed, made](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSE2Sampler>(s, static_cast<std::uint_fast32_t>(seed) + (*made)++);
+  });
+}
+
 }  // namespace walkmate::planning_detail

@@ -1,7 +1,11 @@
 #pragma once
 // The OMPL side of the planner: state validity, motion validation and the objective, all
 // answered from the distance field through FootprintValidity. Internal (OMPL stays in src/).
+#include <cstdint>
+#include <memory>
+
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/StateSampler.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/StateCostIntegralObjective.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -58,5 +62,20 @@ class ClearanceCostObjective : public ompl::base::StateCostIntegralObjective {
   const FootprintValidity* fv_;
   double weight_, preferred_;
 };
+
+/// Uniform SE(2) sampling like OMPL's own, but from an RNG seeded per sampler: OMPL seeds each
+/// new sampler from one process-wide sequence, so with several runs in parallel threads a
+/// run's samples depended on the other threads. seed 0 keeps OMPL's seeding.
+class SeededSE2Sampler : public ompl::base::StateSampler {
+ public:
+  SeededSE2Sampler(const ompl::base::StateSpace* space, std::uint_fast32_t seed);
+  void sampleUniform(ompl::base::State* state) override;
+  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
+  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double std_dev) override;
+};
+
+/// Makes every sampler the space allocates a SeededSE2Sampler, the k-th seeded seed + k, so a
+/// planner's samples depend only on the seed and how many samplers it made before.
+void seed_samplers(ompl::base::SE2StateSpace& space, unsigned long seed);
 
 }  // namespace walkmate::planning_detail

@@ -19,6 +19,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "planning/footprint_validity.hpp"
+#include "planning/planning_clock.hpp"
 #include "planning/live_overlay.hpp"
 #include "planning/ompl_adapters.hpp"
 #include "walkmate/planning/grid_search.hpp"
@@ -45,12 +46,13 @@ struct PathPlanner::Impl {
   LiveObstacles live_snapshot;              // the newest live obstacles (kept across maps)
   planning_detail::LiveOverlay live;        // built from live_snapshot, per snapshot and map
   FootprintValidity prior_fv;               // fv without the live obstacles
+  planning_detail::PlanningClock clock;     // what the budget is measured on
   void apply_live();
   bool live_escape(const Pose2& start, const Pose2& goal, Pose2& escape) const;
 
   bool anchor(const GridSearch& gs, const Pose2& p, Vec2& cell_centre) const;
   bool grid_route(const GridSearch& gs, const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses) const;
-  void shorten(std::vector<Pose2>& poses, const ob::GoalPtr& goal, Clock::time_point deadline) const;
+  void shorten(std::vector<Pose2>& poses, const ob::GoalPtr& goal, double deadline) const;
 
   void rebuild();
   void yaw_along_path(std::vector<Pose2>& poses) const;
@@ -59,8 +61,8 @@ struct PathPlanner::Impl {
   double travel_yaw(Vec2 d) const noexcept { return wrap_angle(std::atan2(d.y, d.x) + config.travel_yaw_offset); }
   bool motion_valid(const Pose2& a, const Pose2& b) const;
   std::unique_ptr<GridSearch> band_search;  // cells with the inscribed disc clear, per map
-  bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses, Clock::time_point deadline) const;
-  void pull_taut(std::vector<Pose2>& poses, Clock::time_point deadline) const;
+  bool band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses, double deadline) const;
+  void pull_taut(std::vector<Pose2>& poses, double deadline) const;
   bool band_may_shorten(const Pose2& start, const Pose2& goal, double route_length) const;
 
   // The route sources plan() tries, cheapest first (kRouteSources): each finds a route or
@@ -68,8 +70,8 @@ struct PathPlanner::Impl {
   struct RouteQuery {
     Pose2 start, goal;
     ob::GoalPtr goals;                    // every goal heading that fits
-    Clock::time_point shorten_deadline;   // the first half of the budget
-    Clock::time_point deadline;           // the whole budget
+    double shorten_deadline;   // the first half of the budget (clock seconds)
+    double deadline;           // the whole budget
   };
   enum class RouteFound : std::uint8_t { exact_solution, no_solution };
   RouteFound straight_route(const RouteQuery& q, std::vector<Pose2>& poses, PathSource& source) const;
@@ -166,6 +168,7 @@ void PathPlanner::Impl::rebuild() {
     exact.configure(*grid, footprint, cc);
   }
   fv = FootprintValidity(field.get(), config.footprint, margin, config.exact_footprint ? &exact : nullptr);
+  fv.count_checks_into(clock.check_counter());
   prior_fv = fv;
   // The grid masks keep the configured margin (every point of a traversable cell does, by the
   // half-diagonal term), the same rule as the benchmark's reference grid.
@@ -180,6 +183,7 @@ void PathPlanner::Impl::rebuild() {
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, lo_x), bounds.setLow(1, lo_y), bounds.setHigh(0, hi_x), bounds.setHigh(1, hi_y);
   space->setBounds(bounds);
+  planning_detail::seed_samplers(*space, config.seed);
   si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<planning_detail::FieldValidityChecker>(si, &fv));
   si->setMotionValidator(std::make_shared<planning_detail::FieldMotionValidator>(si, &fv));
@@ -374,7 +378,7 @@ bool PathPlanner::Impl::grid_route(const GridSearch& gs, const Pose2& start, con
   return true;
 }
 
-void PathPlanner::Impl::shorten(std::vector<Pose2>& poses, const ob::GoalPtr& goal, Clock::time_point deadline) const {
+void PathPlanner::Impl::shorten(std::vector<Pose2>& poses, const ob::GoalPtr& goal, double deadline) const {
   og::PathGeometric path(si);
   ob::ScopedState<ob::SE2StateSpace> st(space);
   for (const Pose2& p : poses) {
@@ -386,14 +390,14 @@ void PathPlanner::Impl::shorten(std::vector<Pose2>& poses, const ob::GoalPtr& go
   // B-spline smooth and always spend the whole budget; the grid routes are string-pulled
   // already, so one round takes most of what there is to gain.
   SeededSimplifier simplifier(si, goal, objective, config.seed);
-  if (Clock::now() < deadline) simplifier.reduceVertices(path);
-  if (Clock::now() < deadline) simplifier.shortcutPath(path);
+  if (clock.now() < deadline) simplifier.reduceVertices(path);
+  if (clock.now() < deadline) simplifier.shortcutPath(path);
   poses.clear();
   for (unsigned int i = 0; i < path.getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path.getState(i)));
 }
 
 bool PathPlanner::Impl::band_route(const Pose2& start, const Pose2& goal, std::vector<Pose2>& poses,
-                                   Clock::time_point deadline) const {
+                                   double deadline) const {
   Vec2 a, b;
   if (!band_search || !anchor(*band_search, start, a) || !anchor(*band_search, goal, b)) return false;
   // Kept to the middle of passages: in the band only some yaws fit, most where it is widest.
@@ -439,7 +443,7 @@ bool PathPlanner::Impl::band_may_shorten(const Pose2& start, const Pose2& goal, 
   return quick.found && quick.smoothed_length + norm(a - start.position()) + norm(b - goal.position()) < 0.95 * route_length;
 }
 
-void PathPlanner::Impl::pull_taut(std::vector<Pose2>& poses, Clock::time_point deadline) const {
+void PathPlanner::Impl::pull_taut(std::vector<Pose2>& poses, double deadline) const {
   // Greedy string pulling of a valid pose chain: from each kept pose, the farthest later pose
   // a straight SE(2) motion reaches (galloping, then bisection: O(log n) motion checks per kept
   // vertex). Only checked motions are kept, so the result is valid whether or not visibility
@@ -451,7 +455,7 @@ void PathPlanner::Impl::pull_taut(std::vector<Pose2>& poses, Clock::time_point d
   std::vector<Pose2> out{poses.front()};
   std::size_t a = 0;
   while (a + 1 < n) {
-    if (Clock::now() >= deadline) {
+    if (clock.now() >= deadline) {
       out.insert(out.end(), poses.begin() + static_cast<std::ptrdiff_t>(a) + 1, poses.end());
       break;
     }
@@ -532,9 +536,8 @@ PlannedPath PathPlanner::plan(const Pose2& start, const Pose2& goal) {
     const auto* g0 = goals->getState(0)->as<ob::SE2StateSpace::StateType>();
     goal_fit.yaw = g0->getYaw();
   }
-  const auto at = [&](double share) {
-    return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share * m.config.time_budget));
-  };
+  const double budget_start = m.clock.now();
+  const auto at = [&](double share) { return budget_start + share * m.config.time_budget; };
   // Shortening a grid route starts only in the first half of the budget: its calls run to
   // completion, and the yaw pass and clearance measurement still follow.
   const Impl::RouteQuery query{start, goal_fit, goals, at(0.5), at(1.0)};
@@ -622,18 +625,18 @@ PathPlanner::Impl::RouteFound PathPlanner::Impl::sampling_route(const RouteQuery
   planner->clear();
   planner->setProblemDefinition(pdef);
   if (!planner->isSetup()) planner->setup();
-  const Clock::time_point now = Clock::now();
-  const double left = std::chrono::duration<double>(q.deadline - now).count();
+  const double now = clock.now();
   const double solve_share = config.planner == PlannerKind::informed_rrt_star ? 0.8 : 0.7;
-  const Clock::time_point solve_deadline =
-      now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, left) * solve_share));
-  const ob::PlannerTerminationCondition solve_ptc([&] { return Clock::now() >= solve_deadline; });
+  const double solve_deadline = now + std::max(0.0, q.deadline - now) * solve_share;
+  const ob::PlannerTerminationCondition solve_ptc([&] { return clock.now() >= solve_deadline; });
   if (planner->solve(solve_ptc) != ob::PlannerStatus::EXACT_SOLUTION) return RouteFound::no_solution;
   const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   for (unsigned int i = 0; i < path->getStateCount(); ++i) poses.push_back(planning_detail::to_pose(path->getState(i)));
   source = PathSource::sampling;
   return RouteFound::exact_solution;
 }
+
+void PathPlanner::measure_budget_in_work() noexcept { impl_->clock.count_work(impl_->config.inline_check_cost); }
 
 bool PathPlanner::valid(const Pose2& pose) const noexcept { return impl_->si && impl_->fv.valid(pose); }
 

@@ -23,6 +23,8 @@ void fields(V& v, PlanningSettings& c) {
            "Clearance beyond the safety margin above which the clearance term is zero.");
   v.choice("planner", c.planner, kPlannerKindNames, "The sampling planner behind the grid routes.");
   v.number("time_budget", c.time_budget, above(0.0, 10.0), "s", "Hard budget of one planning call.");
+  v.number("inline_check_cost", c.inline_check_cost, above(0.0, 1.0), "s",
+           "Simulation: the budget is counted in footprint checks of this cost, not wall time.");
   v.number("planner_range", c.planner_range, in(0.0, schema::kInf), "m",
            "RRTConnect's maximum extension; 0 lets OMPL choose.");
   v.integer("seed", c.seed, 0, 4294967295LL, "Seed of the sampler; 0 keeps OMPL's time-based seed.");

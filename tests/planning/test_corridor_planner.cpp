@@ -125,6 +125,37 @@ TEST(CorridorPlanner, NoValidPathMeansNoCorridor) {
   planner.stop();
 }
 
+TEST(CorridorPlanner, AfterAFailureRetriesAQuarterSecondOfStepTimeLater) {
+  // The retry waits on the requests' step time, not the wall clock: a simulated run, which
+  // runs many times faster than real time, retries at the same simulated moments as the robot.
+  const auto m = test::load_map("g4s_office");
+  Vec2 a, b;
+  pick_pair(m, a, b);
+  auto closed = std::make_shared<OccupancyGrid>(*m.grid);
+  for (int r = 0; r < closed->height(); ++r)
+    for (int c = 0; c < closed->width(); ++c) {
+      const double d = norm(closed->cell_center(c, r) - b);
+      if (d > 0.5 && d < 0.65) closed->set(c, r, Cell::occupied);
+    }
+  auto field = std::make_shared<DistanceField>();
+  field->build(*closed);
+  CorridorPlanner planner;
+  planner.configure(config());
+  planner.set_map(closed, field);
+  planner.set_route({{b.x, b.y, 0.0}});
+  planner.start_inline();
+  const auto plan_at = [&](double stamp) {
+    planner.request({{a.x, a.y, 0.0}, {}, stamp});
+    planner.plan_now();
+    return planner.stats().plans;
+  };
+  ASSERT_EQ(plan_at(10.0), 1u);
+  EXPECT_EQ(planner.status(), Status::planning_no_path);
+  std::this_thread::sleep_for(300ms);  // wall time passes; step time does not
+  EXPECT_EQ(plan_at(10.1), 1u);
+  EXPECT_EQ(plan_at(10.3), 2u);
+}
+
 TEST(CorridorPlanner, IntentLookAheadFollowsThePush) {
   const auto m = test::load_map("g4s_office");
   Vec2 a, b;

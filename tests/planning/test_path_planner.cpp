@@ -21,6 +21,19 @@ PlanningConfig test_config() {
   return c;
 }
 
+// The approach poses of the first door of ut_gdc_3ne that the sampling planner alone connects
+// and no straight motion does.
+void sampled_door_query(const test::LoadedMap& m, const PlanningConfig& cfg, Pose2& a, Pose2& b) {
+  PathPlanner planner;
+  planner.configure(cfg);
+  planner.set_map(m.grid, m.field);
+  for (const auto& door : test::load_doors()) {
+    a = door.approach.at(0), b = door.approach.at(1);
+    if (planner.valid(a) && planner.valid(b) && planner.plan(a, b).source == PathSource::sampling) return;
+  }
+  FAIL() << "no door needs the sampling planner";
+}
+
 }  // namespace
 
 TEST(PathPlanner, PassesThroughDoorways) {
@@ -207,6 +220,50 @@ TEST(PathPlanner, SameRequestSamePathWhateverRanBefore) {
     EXPECT_EQ(a.poses[i].y, b.poses[i].y);
     EXPECT_EQ(a.poses[i].yaw, b.poses[i].yaw);
   }
+}
+
+TEST(PathPlanner, SampledPathsDependOnlyOnTheSeed) {
+  // Each planner's samplers are seeded from its own seed, not from OMPL's process-wide
+  // sequence: a second planner with the same seed, made after the first, samples the same path.
+  const auto m = test::load_map("ut_gdc_3ne");
+  PlanningConfig cfg = test_config();
+  cfg.grid_routes = false;
+  cfg.time_budget = 1.0;
+  Pose2 a, b;
+  sampled_door_query(m, cfg, a, b);
+  const auto run = [&] {
+    PathPlanner planner;
+    planner.configure(cfg);
+    planner.set_map(m.grid, m.field);
+    planner.measure_budget_in_work();
+    return planner.plan(a, b);
+  };
+  const PlannedPath first = run(), second = run();
+  ASSERT_EQ(first.status, Status::ok);
+  ASSERT_EQ(first.source, PathSource::sampling);
+  ASSERT_EQ(first.poses.size(), second.poses.size());
+  for (std::size_t i = 0; i < first.poses.size(); ++i) {
+    EXPECT_EQ(first.poses[i].x, second.poses[i].x);
+    EXPECT_EQ(first.poses[i].y, second.poses[i].y);
+  }
+}
+
+TEST(PathPlanner, AWorkBudgetIsCountedInFootprintChecks) {
+  // Measured in work, a budget worth less than one check stops the sampling planner before
+  // it starts, however fast the machine; the same budget on the wall clock finds the path.
+  const auto m = test::load_map("ut_gdc_3ne");
+  PlanningConfig cfg = test_config();
+  cfg.grid_routes = false;
+  cfg.time_budget = 0.5;
+  cfg.inline_check_cost = 2.0 * cfg.time_budget;
+  Pose2 a, b;
+  sampled_door_query(m, cfg, a, b);
+  PathPlanner planner;
+  planner.configure(cfg);
+  planner.set_map(m.grid, m.field);
+  ASSERT_EQ(planner.plan(a, b).status, Status::ok);
+  planner.measure_budget_in_work();
+  EXPECT_EQ(planner.plan(a, b).status, Status::planning_no_path);
 }
 
 }  // namespace walkmate

@@ -58,6 +58,9 @@ class PathPlanner {
   void set_live_obstacles(const LiveObstacles& obstacles);
 
   PlannedPath plan(const Pose2& start, const Pose2& goal);
+  /// From now on time_budget is counted in footprint checks of config().inline_check_cost each,
+  /// not on the wall clock: a simulated run then plans the same however busy the machine is.
+  void measure_budget_in_work() noexcept;
 
   /// Distance from p to the nearest obstacle of the map or the live snapshot (a lower bound, m):
   /// what validity, goal selection and the corridor's free radii read.

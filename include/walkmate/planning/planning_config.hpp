@@ -36,6 +36,11 @@ struct PlanningSettings {
   /// Hard budget of one planning call (planner + simplification), enforced through an OMPL
   /// PlannerTerminationCondition.
   double time_budget = 0.010;
+  /// Simulation (inline planning): the budget is counted in footprint checks at this cost each
+  /// instead of on the wall clock, so a simulated run does not depend on the machine's load.
+  /// About what one check costs on a desktop core, grid searches included (the default
+  /// suite's plans: 3.9 us median).
+  double inline_check_cost = 4.0e-6;
   /// RRTConnect's maximum extension (m); 0 lets OMPL choose (20 % of the space's extent).
   double planner_range = 2.0;
   /// Seed of the planner's random sampler; 0 keeps OMPL's time-based seed.
