@@ -15,7 +15,9 @@
 namespace walkmate {
 
 inline constexpr schema::Option<ControlMode> kControlModeNames[] = {
-    {"assisted", ControlMode::assisted}, {"non_assisted", ControlMode::non_assisted}, {"follow", ControlMode::follow}};
+    {to_string(ControlMode::assisted), ControlMode::assisted},
+    {to_string(ControlMode::non_assisted), ControlMode::non_assisted},
+    {to_string(ControlMode::follow), ControlMode::follow}};
 
 template <class V>
 void fields(V& v, SharedControllerConfig& c) {
