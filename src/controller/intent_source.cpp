@@ -27,7 +27,7 @@ IntentReading PushSource::read(const StepInput& in, const Pose2& /*map_T_base*/,
 bool PushSource::suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
                             Twist2& u_c) const noexcept {
   u_c = suggest(corridor, map_T_base, reading.pace_mps);
-  return true;
+  return leads_along(u_c, reading.u_h);
 }
 
 // Follow mode walks among people the tracker knows, also where the lasers do not see them

@@ -66,4 +66,6 @@ Twist2 suggest(const Corridor& c, const Pose2& map_T_base, double pace) noexcept
   return {v_base.x, v_base.y, omega};
 }
 
+bool leads_along(const Twist2& u_c, const Twist2& u_h) noexcept { return dot(u_c.linear(), u_h.linear()) >= 0.0; }
+
 }  // namespace walkmate

@@ -66,6 +66,29 @@ TEST_F(CorridorTest, SuggestFollowsThePathAtThePersonsPace) {
   EXPECT_TRUE(suggest(c, {std::nan(""), 0.0, 0.0}, 0.3).is_zero());
 }
 
+TEST_F(CorridorTest, ACorridorBackAgainstThePushDoesNotLeadIt) {
+  // The person pushes the base forward (+x) at (1.5, 0). A detour planned back past the base
+  // (along -x, e.g. round a person who stepped into the way) has its carrot behind the base: its
+  // suggestion points back and turns the base round at the full yaw rate.
+  PlanningConfig cfg;
+  Corridor back;
+  planning_detail::build_corridor({{2.0, 0.0, kPi}, {-3.0, 0.0, kPi}}, field, circumscribed_radius(cfg.footprint), cfg, back);
+  const Pose2 base{1.5, 0.0, 0.0};
+  const Twist2 push{0.3, 0.0, 0.0};
+  const Twist2 u_back = suggest(back, base, 0.3);
+  EXPECT_LT(u_back.vx, -0.29);
+  EXPECT_NEAR(std::fabs(u_back.omega), cfg.max_yaw_rate, 1e-9);
+  EXPECT_FALSE(leads_along(u_back, push));
+  // The same corridor leads a push that goes its way, and a corridor ahead leads the forward push.
+  EXPECT_TRUE(leads_along(u_back, Twist2{-0.2, 0.05, 0.0}));
+  const Twist2 u_ahead = suggest(straight_corridor(8.0, field), base, 0.3);
+  EXPECT_TRUE(leads_along(u_ahead, push));
+  // A corridor that bends off to the side (90 deg from the push) still leads it: only one back
+  // against it does not.
+  EXPECT_TRUE(leads_along(Twist2{0.0, 0.3, 0.0}, push));
+  EXPECT_FALSE(leads_along(Twist2{-0.01, 0.3, 0.0}, push));
+}
+
 TEST_F(CorridorTest, ProjectionGivesSignedLateralOffset) {
   const Corridor c = straight_corridor(8.0, field);
   CorridorProjection pr;

@@ -65,4 +65,10 @@ Pose2 carrot(const Corridor& c, const CorridorProjection& pr) noexcept;
 /// twist for an empty corridor or a non-finite input.
 Twist2 suggest(const Corridor& c, const Pose2& map_T_base, double pace) noexcept;
 
+/// Whether a suggestion u_c leads along a push u_h (both base frame): not more than 90 deg off it.
+/// The person leads the direction; a corridor whose carrot lies back against the push (a detour
+/// behind the base, or a stretch the base has passed) does not lead: following it would turn the
+/// base round, after which the push reads backward and nothing moves again.
+bool leads_along(const Twist2& u_c, const Twist2& u_h) noexcept;
+
 }  // namespace walkmate
