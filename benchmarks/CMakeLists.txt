@@ -41,7 +41,7 @@ function(walkmate_add_micro_benchmark name)
 endfunction()
 
 walkmate_add_micro_benchmark(bench_compliance MODULES core SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_compliance.cpp)
-walkmate_add_micro_benchmark(bench_blending MODULES blending SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_blending.cpp)
+walkmate_add_micro_benchmark(bench_blending MODULES blending clearance SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_blending.cpp)
 # walkmate-bench-planning: the corridor planner over the six real maps (issue 8); --full for
 # the long run, --log-dir for OMPL benchmark logs (Planner Arena).
 walkmate_module_closure(planning_bench_modules planning)

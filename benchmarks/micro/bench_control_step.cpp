@@ -2,10 +2,13 @@
 // blend) on real inputs: the StepInputs of a simulated walk through the care home's corridor
 // (laser returns from the true walls, the person's push as joint signals) are recorded once,
 // then replayed into a fresh controller, one step per iteration. Reports p50/p99/max of the
-// step's own duration; the goal is p99 <= 1 ms (1/20 of Pepper's 20 ms cycle).
+// step's own duration; the goal is p99 <= 1 ms (1/20 of Pepper's 20 ms cycle). The
+// cpu_ counters are the step thread's CPU time, which a shared machine's preemption does not
+// inflate (the wall clock's p99 there is mostly other processes' time slices).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -17,6 +20,12 @@
 
 namespace {
 using namespace walkmate;
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
 
 // Forwards to the real controller and keeps every input it was given.
 struct Recorder : Controller {
@@ -52,36 +61,47 @@ const Recording& recording(const char* file) {
   return r;
 }
 
-void BM_ControlStep(benchmark::State& state, const char* file) {
+void BM_ControlStep(benchmark::State& state, const char* file, const char* controller_name) {
   const Recording& rec = recording(file);
   const SensorLayout layout = pepper_sensor_layout();
-  auto controller = bench::make_controller("blend", bench::ControllerSetup{rec.scenario, *rec.grid, layout});
+  auto controller = bench::make_controller(controller_name, bench::ControllerSetup{rec.scenario, *rec.grid, layout});
   controller->set_route(rec.scenario.route);
-  std::vector<double> durations;
+  std::vector<double> durations, cpu;
   durations.reserve(rec.inputs.size() * 4);
+  cpu.reserve(rec.inputs.size() * 4);
   StepOutput out;
   std::size_t i = 0;
   for (auto _ : state) {
+    const double c0 = thread_cpu_s();
     controller->step(rec.inputs[i], out);
+    cpu.push_back(thread_cpu_s() - c0);
     durations.push_back(out.step_duration_s);
     benchmark::DoNotOptimize(out.command);
     if (++i == rec.inputs.size()) {
       // Start the walk again with a fresh controller (the clock must not go backwards).
       state.PauseTiming();
-      controller = bench::make_controller("blend", bench::ControllerSetup{rec.scenario, *rec.grid, layout});
+      controller = bench::make_controller(controller_name, bench::ControllerSetup{rec.scenario, *rec.grid, layout});
       controller->set_route(rec.scenario.route);
       i = 0;
       state.ResumeTiming();
     }
   }
   std::sort(durations.begin(), durations.end());
-  const auto pct = [&](double q) { return durations[static_cast<std::size_t>(q * static_cast<double>(durations.size() - 1))] * 1e6; };
-  state.counters["p50_us"] = pct(0.50);
-  state.counters["p99_us"] = pct(0.99);
+  std::sort(cpu.begin(), cpu.end());
+  const auto pct = [](const std::vector<double>& v, double q) {
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))] * 1e6;
+  };
+  state.counters["p50_us"] = pct(durations, 0.50);
+  state.counters["p99_us"] = pct(durations, 0.99);
   state.counters["max_us"] = durations.back() * 1e6;
+  state.counters["cpu_p50_us"] = pct(cpu, 0.50);
+  state.counters["cpu_p99_us"] = pct(cpu, 0.99);
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor, "care_home_corridor_straight.yaml")->Iterations(20000);
-BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair, "care_home_chair.yaml")->Iterations(20000);
+// blend: the configured default (the SLSQP blend); blend_exact: the exact projection alone.
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor, "care_home_corridor_straight.yaml", "blend")->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor_exact, "care_home_corridor_straight.yaml", "blend_exact")
+    ->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair, "care_home_chair.yaml", "blend")->Iterations(20000);

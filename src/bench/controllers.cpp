@@ -65,6 +65,9 @@ SharedControllerConfig blend_config(const ControllerSetup& setup) {
   // machine's load does not change the corridor.
   c.planning.seed = static_cast<unsigned long>(setup.scenario.seed) + 1;
   c.planning.time_budget = 0.1;
+  // The blend's evaluation cap bounds its work; its wall-clock safety net would make a run depend
+  // on the machine's load when the simulation shares it (on the robot the step's thread has it).
+  c.blend.max_time_s = 1.0;
   return c;
 }
 
@@ -79,6 +82,23 @@ const std::vector<Entry>& registry() {
        [](const ControllerSetup& s) {
          auto c = std::make_unique<SharedController>();
          c->configure(blend_config(s), std::make_shared<const OccupancyGrid>(s.prior_map));
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
+      // The blend's two solvers side by side (blend: the configured default).
+      {"blend_exact",
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.blend.solver = BlendSolver::exact;
+         auto c = std::make_unique<SharedController>();
+         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
+      {"blend_slsqp",
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.blend.solver = BlendSolver::slsqp;
+         auto c = std::make_unique<SharedController>();
+         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
          return std::unique_ptr<Controller>(std::move(c));
        }},
       {"blend_threaded",

@@ -24,6 +24,23 @@ bool valid_input(const BlendInput& in) noexcept {
          is_finite(in.keep_off_direction) && std::isfinite(in.keep_off_speed_mps);
 }
 
+namespace {
+// The rotation-aware rule (pose_clearance.hpp) against the plane at distance d along n; only
+// SLSQP reads it, and only when it was asked for and has a footprint.
+void set_pose_rule(const BlendConfig& c, Vec2 n, double d, PoseRule& rule) noexcept {
+  const int count = static_cast<int>(c.footprint.size());
+  if (c.solver != BlendSolver::slsqp || !c.rotation_clearance || count == 0 || count > kMaxPoseVertices) return;
+  rule.active = true;
+  rule.n = n;
+  rule.vertices = c.footprint.data();
+  rule.count = count;
+  rule.plane = support(rule.vertices, count, n) + d;
+  rule.margin = c.stop_distance_m;
+  rule.horizon = c.horizon_s;
+  rule.radius = c.angular_radius_m;
+}
+}  // namespace
+
 void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool with_obstacle_rules,
                    BlendProblem& p) noexcept {
   const double r = c.angular_radius_m, f = in.speed_factor, dt = in.dt;
@@ -37,6 +54,7 @@ void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool wi
 
   PlanarSet& s = p.planar;
   s = PlanarSet{};
+  p.pose = PoseRule{};
   s.add_disc({0.0, 0.0}, lim.max_speed * f, ActiveConstraint::speed);
   const Vec2 vp = in.previous.linear();
   const double dv = lim.max_accel * dt;
@@ -64,6 +82,7 @@ void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool wi
     if (d >= c.stop_distance_m) {
       // d + T (g . v) >= d_stop  <=>  -g . v <= (d - d_stop) / T
       if (has_g) s.add_plane(-g, (d - c.stop_distance_m) / c.horizon_s, ActiveConstraint::clearance);
+      if (has_n) set_pose_rule(c, n, d, p.pose);
     } else if (has_n) {
       s.add_plane(n, 0.0, ActiveConstraint::clearance);
       if (c.stop_leave_angle_rad > 0.0) {

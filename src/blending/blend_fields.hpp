@@ -29,9 +29,17 @@ void fields(V& v, BlendSettings& c) {
            "With east/west mapped to turning, the robot may still slide this much sideways on its own to keep "
            "clear of a wall it passes.");
   v.choice("solver", c.solver, kBlendSolverNames,
-           "exact: the closed-form active-set projection (real-time default); slsqp: NLopt's SLSQP.");
-  v.integer("max_evaluations", c.max_evaluations, 1, 100000, "SLSQP's budget of objective evaluations.");
-  v.number("max_time_s", c.max_time_s, in(1e-6, 1.0), "s", "SLSQP's wall-clock budget.");
+           "slsqp: also the rotation-aware clearance rule; where the exact answer breaks it NLopt's SLSQP "
+           "solves the blend (one malloc per call), checked, the exact answer as fallback; exact: the "
+           "closed-form active-set projection alone (allocation-free, linear clearance rule).");
+  v.flag("rotation_clearance", c.rotation_clearance,
+         "slsqp: keep the footprint at its predicted pose after horizon_s, rotation included, stop_distance_m "
+         "clear of the nearest obstacle's plane.");
+  v.integer("max_evaluations", c.max_evaluations, 1, 100000,
+            "SLSQP's hard budget of objective evaluations (the cap that binds; beyond it: the exact fallback).");
+  v.number("max_time_s", c.max_time_s, in(1e-6, 1.0), "s",
+           "SLSQP's wall-clock safety net, far above what max_evaluations take (a clock limit would make "
+           "simulated runs nondeterministic).");
   v.number("tolerance", c.tolerance, in(1e-15, 1e-3), "m/s", "Feasibility tolerance of the final check.");
 }
 

@@ -49,7 +49,13 @@ std::string Blender::configure(const BlendConfig& config) {
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   impl->law = ComplianceLaw(config.compliance);
-  if (!impl->slsqp.configure(config.max_evaluations, config.max_time_s, config.tolerance * 1e-2)) {
+  const int vertices = static_cast<int>(config.footprint.size());
+  if (vertices > blending::kMaxPoseVertices) {
+    return "blend.footprint: " + std::to_string(vertices) + " vertices, at most " +
+           std::to_string(blending::kMaxPoseVertices);
+  }
+  const int pose_vertices = config.solver == BlendSolver::slsqp && config.rotation_clearance ? vertices : 0;
+  if (!impl->slsqp.configure(config.max_evaluations, config.max_time_s, config.tolerance * 1e-2, pose_vertices)) {
     return "blend.solver = slsqp: NLopt could not create an LD_SLSQP optimiser";
   }
   impl_ = std::move(impl);
@@ -94,18 +100,28 @@ Status Blender::blend(const BlendInput& in, BlendOutput& out) noexcept {
     p.x2_lo = p.x2_hi = x2;
   }
 
-  Vec2 v;
-  bool solved = false;
+  // The exact projection of the best candidate u* (for this objective, the optimum itself):
+  // the answer of the exact solver, SLSQP's start and fallback, and the diagnostics' source.
   Projection proj;
-  if (c.solver == BlendSolver::slsqp) {
+  const bool projected = blending::project(p.planar, {target[0], target[1]}, tol, proj);
+  const double separate[3] = {proj.point.x, proj.point.y, x2};
+  Vec2 v = proj.point;
+  bool solved = false;
+  // SLSQP's problem is the exact one plus the pose rule: where the exact optimum keeps the rule
+  // it is SLSQP's optimum too (the optimum of a larger set, inside the smaller one), so NLopt is
+  // asked only where the rule cuts it off (or the exact set is empty).
+  if (c.solver == BlendSolver::slsqp && (!projected || p.pose.max_violation(separate) > tol)) {
+    // Warm start: the last command (it kept the rule a cycle ago).
     double x[3] = {in.previous.vx, in.previous.vy, r * in.previous.omega};
     int evaluations = 0;
     const int result = m.slsqp.solve(p, x, evaluations);
+    out.slsqp_called = true;
     out.evaluations = evaluations;
     // SLSQP can report success on an infeasible point: judge the answer ourselves.
     const Vec2 xs{x[0], x[1]};
     if (blending::slsqp_converged(result) && is_finite(xs) && std::isfinite(x[2]) &&
-        p.planar.max_violation(xs) <= tol && x[2] >= p.x2_lo - tol && x[2] <= p.x2_hi + tol) {
+        p.planar.max_violation(xs) <= tol && x[2] >= p.x2_lo - tol && x[2] <= p.x2_hi + tol &&
+        p.pose.max_violation(x) <= tol) {
       v = xs;
       x2 = std::clamp(x[2], p.x2_lo, p.x2_hi);
       solved = true;
@@ -114,12 +130,8 @@ Status Blender::blend(const BlendInput& in, BlendOutput& out) noexcept {
     }
   }
   if (!solved) {
-    // The exact projection of the best candidate u* (for this objective, the optimum itself).
-    if (!blending::project(p.planar, {target[0], target[1]}, tol, proj)) {
-      return m.stop(in, in.dt, true, out);
-    }
+    if (!projected) return m.stop(in, in.dt, true, out);
     out.evaluations += proj.candidates;
-    v = proj.point;
   }
 
   out.command = {v.x, v.y, x2 / r};
@@ -131,14 +143,9 @@ Status Blender::blend(const BlendInput& in, BlendOutput& out) noexcept {
   // Diagnostics: the constraint with the largest multiplier, planar or angular.
   double lambda_lin = 0.0;
   ActiveConstraint lin = ActiveConstraint::none;
-  if (solved) {
-    // Recover the defining constraints of SLSQP's point from the exact projection's.
-    if (blending::project(p.planar, {target[0], target[1]}, tol, proj)) {
-      lin = blending::dominant_constraint(p.planar, {target[0], target[1]}, proj, lambda_lin);
-    }
-  } else {
-    lin = blending::dominant_constraint(p.planar, {target[0], target[1]}, proj, lambda_lin);
-  }
+  // Where the pose rule moved SLSQP's answer off the exact one, the pose rule shaped the command.
+  const bool pose_shaped = solved && projected && p.pose.max_violation(separate) > tol;
+  if (projected) lin = blending::dominant_constraint(p.planar, {target[0], target[1]}, proj, lambda_lin);
   const double lambda_ang = std::fabs(target[2] - x2);
   ActiveConstraint ang = ActiveConstraint::none;
   if (angular_stop) {
@@ -147,7 +154,7 @@ Status Blender::blend(const BlendInput& in, BlendOutput& out) noexcept {
     const double w0 = r * c.limits.max_omega * in.speed_factor;
     ang = std::fabs(std::fabs(x2) - w0) <= tol ? ActiveConstraint::speed : ActiveConstraint::acceleration;
   }
-  out.active_constraint = lambda_ang > lambda_lin ? ang : lin;
+  out.active_constraint = pose_shaped ? ActiveConstraint::clearance : lambda_ang > lambda_lin ? ang : lin;
   if (out.active_constraint == ActiveConstraint::none && angular_stop) out.active_constraint = ang;
   if (angular_stop) return Status::limited;
   return in.speed_factor < 1.0 && out.active_constraint == ActiveConstraint::speed ? Status::limited : Status::ok;

@@ -8,10 +8,15 @@
 namespace walkmate::blending {
 
 namespace {
-// Every planar constraint slot is always present (unused ones are the constant -1 <= 0), so
-// the constraint count never changes after configure() and nothing is re-added per call.
-constexpr unsigned kConstraints = kMaxPlanes + kMaxDiscs;
+// Every constraint slot is always present (unused ones are the constant -1 <= 0), so the
+// constraint count never changes after configure() and nothing is re-added per call: the
+// planar slots, then one per footprint vertex for the pose rule.
+constexpr unsigned kPlanarConstraints = kMaxPlanes + kMaxDiscs;
+constexpr unsigned kMaxConstraints = kPlanarConstraints + kMaxPoseVertices;
 constexpr double kFreeBound = 10.0;  // m/s, far beyond any admissible speed
+// Stop when a step moves the command less than this (m/s): a tenth of a millimetre per second
+// is far below what the base can execute, and tighter steps mostly spend the evaluation budget.
+constexpr double kStepTolerance = 1e-7;
 
 struct CallData {
   const BlendProblem* problem = nullptr;
@@ -22,22 +27,30 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   auto* d = static_cast<CallData*>(data);
   ++d->evaluations;
   const BlendProblem& p = *d->problem;
+  // Scaled so that the objective's Hessian is the identity, SLSQP's first quasi-Newton guess:
+  // the first subproblem is then the blend itself (with the constraints linearised).
+  const double scale = 1.0 / (2.0 * (1.0 + p.smoothing));
   if (grad != nullptr) {
     for (unsigned i = 0; i < n; ++i) {
-      grad[i] = 2.0 * (p.compliance * (x[i] - p.xh[i]) + (1.0 - p.compliance) * (x[i] - p.xc[i]) +
-                       p.smoothing * (x[i] - p.xp[i]));
+      grad[i] = 2.0 * scale *
+                (p.compliance * (x[i] - p.xh[i]) + (1.0 - p.compliance) * (x[i] - p.xc[i]) + p.smoothing * (x[i] - p.xp[i]));
     }
   }
-  return p.objective(x);
+  return scale * p.objective(x);
 }
 
 void constraints_cb(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
-  const PlanarSet& s = static_cast<CallData*>(data)->problem->planar;
+  const BlendProblem& p = *static_cast<CallData*>(data)->problem;
+  const PlanarSet& s = p.planar;
   if (grad != nullptr) std::fill(grad, grad + m * n, 0.0);
   const Vec2 v{x[0], x[1]};
   for (unsigned i = 0; i < m; ++i) {
     const int k = static_cast<int>(i);
-    if (k < s.plane_count) {
+    if (i >= kPlanarConstraints) {
+      const int j = static_cast<int>(i - kPlanarConstraints);
+      result[i] = p.pose.active && j < p.pose.count ? p.pose.constraint(j, x, grad != nullptr ? grad + i * n : nullptr)
+                                                     : -1.0;
+    } else if (k < s.plane_count) {
       const HalfPlane& h = s.planes[i];
       result[i] = dot(h.a, v) - h.b;
       if (grad != nullptr) {
@@ -80,20 +93,23 @@ struct SlsqpSolver::Impl {
 SlsqpSolver::SlsqpSolver() : impl_(std::make_unique<Impl>()) {}
 SlsqpSolver::~SlsqpSolver() = default;
 
-bool SlsqpSolver::configure(int max_evaluations, double max_time_s, double constraint_tol) {
+bool SlsqpSolver::configure(int max_evaluations, double max_time_s, double constraint_tol, int pose_vertices) {
   if (impl_->opt != nullptr) nlopt_destroy(impl_->opt);
+  impl_->opt = nullptr;
+  if (pose_vertices < 0 || pose_vertices > kMaxPoseVertices) return false;
   impl_->opt = nlopt_create(NLOPT_LD_SLSQP, 3);
   nlopt_opt o = impl_->opt;
   if (o == nullptr) return false;
-  double tol[kConstraints];
-  std::fill(tol, tol + kConstraints, constraint_tol);
+  const unsigned constraints = kPlanarConstraints + static_cast<unsigned>(pose_vertices);
+  double tol[kMaxConstraints];
+  std::fill(tol, tol + kMaxConstraints, constraint_tol);
   const double lo[3] = {-kFreeBound, -kFreeBound, -kFreeBound};
   const double hi[3] = {kFreeBound, kFreeBound, kFreeBound};
   return nlopt_set_min_objective(o, objective_cb, &impl_->data) == NLOPT_SUCCESS &&
-         nlopt_add_inequality_mconstraint(o, kConstraints, constraints_cb, &impl_->data, tol) == NLOPT_SUCCESS &&
+         nlopt_add_inequality_mconstraint(o, constraints, constraints_cb, &impl_->data, tol) == NLOPT_SUCCESS &&
          nlopt_set_lower_bounds(o, lo) == NLOPT_SUCCESS && nlopt_set_upper_bounds(o, hi) == NLOPT_SUCCESS &&
          nlopt_set_maxeval(o, max_evaluations) == NLOPT_SUCCESS && nlopt_set_maxtime(o, max_time_s) == NLOPT_SUCCESS &&
-         nlopt_set_xtol_abs1(o, 1e-10) == NLOPT_SUCCESS && nlopt_set_ftol_abs(o, 1e-14) == NLOPT_SUCCESS;
+         nlopt_set_xtol_abs1(o, kStepTolerance) == NLOPT_SUCCESS;
 }
 
 int SlsqpSolver::solve(const BlendProblem& p, double x[3], int& evaluations) noexcept {

@@ -28,6 +28,7 @@ PartConfigs part_configs(const SharedControllerConfig& c) {
   p.blend.limits = c.planner.limits;
   p.blend.compliance = p.compliance;
   p.blend.stop_distance_m = c.planner.control.stop_distance_m;
+  p.blend.footprint = Footprint(c.footprint).vertices();
   if (follow) {
     // No contact: the patient's push mapping does not apply; the follow law moves the base
     // sideways and backwards as the person's pace and place require.
@@ -51,7 +52,7 @@ PartConfigs part_configs(const SharedControllerConfig& c) {
   }
 
   static_cast<PlanningSettings&>(p.planning) = c.planning;
-  p.planning.footprint = Footprint(c.footprint).vertices();
+  p.planning.footprint = p.blend.footprint;
   // Pushed at the front shoulders, the base drives reversed: its paths face backwards.
   p.planning.travel_yaw_offset = !follow && c.patient.reversed ? kPi : 0.0;
 

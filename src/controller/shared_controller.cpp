@@ -138,6 +138,7 @@ Twist2 SharedController::Impl::blend(const IntentReading& want, const Twist2& u_
   out.active_constraint = bo.active_constraint;
   out.fallback = bo.fallback;
   out.solver_evaluations = bo.evaluations;
+  out.solver_slsqp_called = bo.slsqp_called;
   return bo.command;
 }
 

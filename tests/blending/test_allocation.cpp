@@ -1,6 +1,6 @@
 // Does the real-time blend allocate? The exact solver must not. NLopt's SLSQP is measured:
-// nlopt_optimize allocates SLSQP's work arrays on every call, which is why the exact solver is
-// the real-time default (this test fails, and the design should be revisited, if that changes).
+// nlopt_optimize mallocs SLSQP's work arrays once on every call (and frees them): exactly one
+// malloc per blend that asks NLopt, none in the others (the step's contract counts on that).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -8,6 +8,7 @@
 
 #include "blending/malloc_counter.hpp"
 #include "walkmate/blending/blender.hpp"
+#include "walkmate/clearance/footprint.hpp"
 
 namespace walkmate {
 namespace {
@@ -40,6 +41,7 @@ TEST(BlendAllocation, ExactSolverNeverAllocates) {
   if (!test::kMallocCounterActive) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   for (const bool lateral : {true, false}) {
     BlendConfig cfg;
+    cfg.solver = BlendSolver::exact;
     cfg.allow_lateral = lateral;
     cfg.allow_backward = !lateral;
     cfg.accel_mode = lateral ? AccelMode::norm : AccelMode::per_axis;
@@ -62,22 +64,31 @@ TEST(BlendAllocation, NloptSlsqpAllocatesPerCall) {
   if (!test::kMallocCounterActive) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   BlendConfig cfg;
   cfg.solver = BlendSolver::slsqp;
+  cfg.footprint = pepper_shell_polygon();
   Blender b;
   ASSERT_EQ(b.configure(cfg), "");
   std::mt19937_64 rng(5);
   BlendOutput out;
   b.blend(random_input(rng), out);  // warm-up
-  constexpr int kCalls = 1000;
-  long count = 0;
-  {
-    test::MallocCounter counter;
-    for (int i = 0; i < kCalls; ++i) b.blend(random_input(rng), out);
-    count = counter.count();
+  constexpr int kCalls = 20000;
+  long asked = 0, other_counts = 0, total = 0;
+  for (int i = 0; i < kCalls; ++i) {
+    const BlendInput in = random_input(rng);
+    long count = 0;
+    {
+      test::MallocCounter counter;
+      b.blend(in, out);
+      count = counter.count();
+    }
+    total += count;
+    asked += out.slsqp_called;
+    other_counts += count != (out.slsqp_called ? 1 : 0);
   }
-  RecordProperty("allocations_per_call_x1000", static_cast<int>(count));
-  std::printf("nlopt_optimize (LD_SLSQP, 3 variables, 11 constraints): %.2f allocations per call\n",
-              static_cast<double>(count) / kCalls);
-  EXPECT_GE(count, kCalls);
+  std::printf("nlopt_optimize (LD_SLSQP, 3 variables, 15 + 11 constraints) asked in %ld of %d blends: %ld mallocs\n",
+              asked, kCalls, total);
+  EXPECT_GT(asked, 100);
+  EXPECT_EQ(total, asked);
+  EXPECT_EQ(other_counts, 0);
 }
 
 }  // namespace

@@ -323,10 +323,12 @@ TEST(Blender, NotConfigured) {
   EXPECT_TRUE(out.command.is_zero());
 }
 
-TEST(Blender, SlsqpBudgetOfOneEvaluationFallsBackToTheProjection) {
+// Where the exact answer keeps every rule it is SLSQP's optimum too: NLopt is not asked.
+TEST(Blender, SlsqpIsNotAskedWhereTheExactAnswerKeepsEveryRule) {
   BlendConfig cfg;
   cfg.solver = BlendSolver::slsqp;
   cfg.max_evaluations = 1;
+  cfg.footprint = {{0.2, -0.2}, {0.2, 0.2}, {-0.2, 0.2}, {-0.2, -0.2}};
   Blender b;
   ASSERT_EQ(b.configure(cfg), "");
   BlendInput in;
@@ -334,7 +336,8 @@ TEST(Blender, SlsqpBudgetOfOneEvaluationFallsBackToTheProjection) {
   in.clearance_m = kInf;
   BlendOutput out;
   EXPECT_EQ(b.blend(in, out), Status::ok);
-  EXPECT_EQ(out.fallback, Fallback::projection);
+  EXPECT_FALSE(out.slsqp_called);
+  EXPECT_EQ(out.fallback, Fallback::none);
   EXPECT_NEAR(out.command.vx, 0.006 / std::sqrt(2.0), 1e-9);
 }
 

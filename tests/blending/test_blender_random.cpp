@@ -9,6 +9,7 @@
 
 #include "blending/blend_invariants.hpp"
 #include "walkmate/blending/blender.hpp"
+#include "walkmate/clearance/footprint.hpp"
 
 namespace walkmate {
 namespace {
@@ -39,6 +40,7 @@ class RandomBlends {
 
   BlendConfig config() {
     BlendConfig c;
+    c.solver = BlendSolver::exact;  // the oracle; the SLSQP tests switch it
     c.allow_backward = coin(0.5);
     c.allow_lateral = coin(0.6);
     c.accel_mode = coin(0.5) ? AccelMode::norm : AccelMode::per_axis;
@@ -258,14 +260,19 @@ TEST(BlendRandom, ComplianceIsMonotoneInClearance) {
   EXPECT_EQ(violations, 0);
 }
 
-TEST(BlendRandom, SlsqpAgreesWithExactAndFallsBackSafely) {
+// With the rotation-aware rule on Pepper's shell: every answer keeps the exact problem's rules;
+// where SLSQP is not asked the answer is the exact one, where it is and answers, the exact
+// objective is a lower bound (the exact problem is the relaxation). Independent random inputs
+// mostly ask SLSQP where the rule cannot be met within one cycle's acceleration (a previous
+// command heading into the obstacle): there it fails and the exact answer is the fallback.
+TEST(BlendRandom, SlsqpKeepsEveryRuleAndFallsBackSafely) {
   RandomBlends gen(31);
   Tally t;
   int failures = 0;
-  long agree = 0, solved = 0;
-  double worst_gap = 0.0;
+  long asked = 0, accepted = 0, same_as_exact = 0, not_asked = 0, above_exact = 0;
   for (int k = 0; k < 200 && failures < 5; ++k) {
     BlendConfig c = gen.config();
+    c.footprint = pepper_shell_polygon();
     Blender exact;
     ASSERT_EQ(exact.configure(c), "");
     c.solver = BlendSolver::slsqp;
@@ -277,28 +284,38 @@ TEST(BlendRandom, SlsqpAgreesWithExactAndFallsBackSafely) {
       exact.blend(in, oe);
       const Status st = slsqp.blend(in, os);
       if (!check_answer(c, in, st, os, t)) ++failures;
-      if (os.fallback == Fallback::none) {
-        ++solved;
-        const double gap = std::max({std::fabs(os.command.vx - oe.command.vx), std::fabs(os.command.vy - oe.command.vy),
-                                     c.angular_radius_m * std::fabs(os.command.omega - oe.command.omega)});
-        worst_gap = std::max(worst_gap, gap);
-        agree += gap < 1e-5;
+      if (!os.slsqp_called) {
+        ++not_asked;
+        same_as_exact += os.command.vx == oe.command.vx && os.command.vy == oe.command.vy &&
+                         os.command.omega == oe.command.omega;
+      } else {
+        ++asked;
+        if (os.fallback == Fallback::none) {
+          ++accepted;
+          above_exact += oe.objective <= os.objective + 1e-5;
+        }
       }
     }
   }
   t.print("slsqp");
-  std::printf("  slsqp accepted %ld, agreeing with exact within 1e-5 m/s: %ld, worst gap %.3g\n", solved, agree, worst_gap);
+  std::printf("  SLSQP asked in %ld of %ld blends, answered %ld (objective >= exact's: %ld); not asked: the "
+              "exact answer in %ld of %ld\n",
+              asked, t.runs, accepted, above_exact, same_as_exact, not_asked);
   EXPECT_EQ(failures, 0);
-  EXPECT_GT(solved, (t.runs - t.safe_stop) / 2);
-  EXPECT_GE(static_cast<double>(agree), 0.99 * static_cast<double>(solved));
+  EXPECT_GT(asked, 100);
+  EXPECT_GT(accepted, 0);
+  EXPECT_EQ(above_exact, accepted);
+  EXPECT_EQ(same_as_exact, not_asked);
 }
 
 TEST(BlendRandom, SlsqpWithOneEvaluationAlwaysFallsBack) {
   RandomBlends gen(41);
   Tally t;
   int failures = 0;
+  long asked = 0;
   BlendConfig c = gen.config();
   c.solver = BlendSolver::slsqp;
+  c.footprint = pepper_shell_polygon();
   c.max_evaluations = 1;
   Blender b;
   ASSERT_EQ(b.configure(c), "");
@@ -307,12 +324,14 @@ TEST(BlendRandom, SlsqpWithOneEvaluationAlwaysFallsBack) {
     BlendOutput out;
     const Status st = b.blend(in, out);
     if (!check_answer(c, in, st, out, t)) ++failures;
+    if (!out.slsqp_called) continue;
+    ++asked;
     if (out.fallback == Fallback::none) ++failures;
   }
   t.print("slsqp maxeval=1");
+  std::printf("  SLSQP asked in %ld blends\n", asked);
   EXPECT_EQ(failures, 0);
-  EXPECT_EQ(t.projection + t.safe_stop + t.yaw_stop, t.runs);
-  EXPECT_GT(t.projection, t.runs / 2);
+  EXPECT_GT(asked, 500);
 }
 
 TEST(BlendRandom, InvalidInputsNeverGiveNaN) {

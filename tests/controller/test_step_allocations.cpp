@@ -1,10 +1,14 @@
-// The control step never allocates: every operator new in this test binary is counted while the
-// window is open, over thousands of steps with pushes, obstacles, faults and recoveries.
+// What the control step allocates, counted over thousands of steps with pushes, obstacles,
+// faults and recoveries: with blend.solver = exact nothing (every malloc of the process is
+// counted); with the default, SLSQP, exactly one malloc in each step whose blend asks NLopt
+// (nlopt_optimize: SLSQP's work arrays, freed before it returns), and no operator new.
 #include <gtest/gtest.h>
 
+#include "blending/malloc_counter.hpp"
 #include "support/sanitizer.hpp"
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 
@@ -30,23 +34,74 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 using walkmate::testing::forward_push;
 using walkmate::testing::Loop;
 
-TEST(StepAllocations, TheStepNeverAllocates) {
-  if (WALKMATE_TEST_UNDER_SANITIZER) GTEST_SKIP() << "allocation counting is off under a sanitizer";
-  Loop loop(Loop::defaults(), walkmate::testing::corridor_grid(3.0));
+namespace {
+walkmate::SharedControllerConfig with_solver(walkmate::BlendSolver solver) {
+  walkmate::SharedControllerConfig c = Loop::defaults();
+  c.blend.solver = solver;
+  return c;
+}
+
+// 3000 steps toward a wall across the corridor, turning toward the side walls now and then
+// (where the rotation-aware rule binds), with laser dropouts now and then; per step the
+// mallocs of this thread, whether the blend ran (it reports its evaluations) and asked SLSQP.
+struct WalkCount {
+  long operator_new = 0, mallocs = 0, blends = 0, slsqp_calls = 0, steps_with_other_counts = 0;
+};
+WalkCount walk_toward_a_wall(walkmate::BlendSolver solver) {
+  Loop loop(with_solver(solver), walkmate::testing::corridor_grid(3.0));
   for (int i = 0; i < 50; ++i) loop.step(forward_push(15.0));  // warm up
+  WalkCount w;
   g_allocations = 0;
   g_counting = true;
   for (int i = 0; i < 3000; ++i) {
-    loop.lasers_fresh = (i / 400) % 3 != 2;  // laser dropouts now and then
-    loop.step(forward_push(i % 500 < 400 ? 18.0 : 0.0));
+    loop.lasers_fresh = (i / 400) % 3 != 2;
+    long step_mallocs = 0;
+    {
+      walkmate::test::MallocCounter counter;
+      walkmate::body::Push push = forward_push(i % 500 < 400 ? 18.0 : 0.0);
+      if (i % 500 < 400) push.force.y = (i / 250) % 2 == 0 ? 8.0 : -8.0;
+      loop.step(push);
+      step_mallocs = counter.count();
+    }
+    w.mallocs += step_mallocs;
+    w.blends += loop.out.solver_evaluations > 0;
+    w.slsqp_calls += loop.out.solver_slsqp_called;
+    w.steps_with_other_counts += step_mallocs != (loop.out.solver_slsqp_called ? 1 : 0);
   }
   g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  w.operator_new = g_allocations.load();
+  return w;
+}
+}  // namespace
+
+TEST(StepAllocations, WithTheExactBlendTheStepNeverAllocates) {
+  if (WALKMATE_TEST_UNDER_SANITIZER || !walkmate::test::kMallocCounterActive) {
+    GTEST_SKIP() << "allocation counting is off under a sanitizer";
+  }
+  const WalkCount w = walk_toward_a_wall(walkmate::BlendSolver::exact);
+  EXPECT_GT(w.blends, 1500);
+  EXPECT_EQ(w.operator_new, 0);
+  EXPECT_EQ(w.mallocs, 0);
+  EXPECT_EQ(w.slsqp_calls, 0);
+}
+
+TEST(StepAllocations, WithTheSlsqpBlendTheStepMallocsOnlyInsideNlopt) {
+  if (WALKMATE_TEST_UNDER_SANITIZER || !walkmate::test::kMallocCounterActive) {
+    GTEST_SKIP() << "allocation counting is off under a sanitizer";
+  }
+  const WalkCount w = walk_toward_a_wall(walkmate::BlendSolver::slsqp);
+  std::printf("3000 steps, %ld blends, %ld of them asked SLSQP: %ld mallocs, %ld operator new\n", w.blends,
+              w.slsqp_calls, w.mallocs, w.operator_new);
+  EXPECT_GT(w.blends, 1500);
+  EXPECT_GT(w.slsqp_calls, 0);  // walking up to the wall, the pose rule cuts the exact answer off
+  EXPECT_EQ(w.operator_new, 0);
+  EXPECT_EQ(w.mallocs, w.slsqp_calls);
+  EXPECT_EQ(w.steps_with_other_counts, 0);
 }
 
 // With the planner on and the front laser seeing an obstacle the map lacks, the step also fills
-// the live-obstacle snapshot and hands it to the planner (decimated): still nothing allocated on
-// the step's thread while the worker replans around it.
+// the live-obstacle snapshot and hands it to the planner (decimated): still no operator new on
+// the step's thread while the worker replans around it (the worker allocates by design).
 TEST(StepAllocations, LiveObstaclesToThePlannerAllocateNothingOnTheStep) {
   if (WALKMATE_TEST_UNDER_SANITIZER) GTEST_SKIP() << "allocation counting is off under a sanitizer";
   Loop loop(Loop::defaults(), walkmate::testing::corridor_grid());

@@ -50,6 +50,7 @@ Status ProbeController::step(const StepInput& in, StepOutput& out) noexcept {
   r.corridor_valid = out.corridor_valid;
   r.status = out.status;
   r.solver_evaluations = out.solver_evaluations;
+  r.solver_slsqp_called = out.solver_slsqp_called;
   if (shared_ != nullptr) r.planner_status = shared_->details().planner_status;
   records_.push_back(r);
   if (planner_ready_at_ < 0.0 && r.planner_status != Status::perception_no_map &&

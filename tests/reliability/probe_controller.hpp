@@ -29,6 +29,7 @@ struct ProbeRecord {
   ActiveConstraint active_constraint = ActiveConstraint::none;
   bool corridor_valid = false;
   int solver_evaluations = 0;
+  bool solver_slsqp_called = false;
 };
 
 class ProbeController final : public Controller {

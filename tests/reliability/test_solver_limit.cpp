@@ -1,6 +1,6 @@
 // The blend solver hits its limit: SLSQP with a budget of one objective evaluation
-// (BlendConfig{solver = slsqp, max_evaluations = 1}) cannot converge, so nearly every cycle ends
-// in the exact projection fallback. Through the full simulator on the care home's chair
+// (BlendConfig{solver = slsqp, max_evaluations = 1}) cannot converge, so every cycle that asks
+// it (where the exact answer breaks the rotation-aware rule) ends in the exact projection fallback. Through the full simulator on the care home's chair
 // scenario the shared controller must still keep every limit and never touch anything.
 #include <gtest/gtest.h>
 
@@ -39,8 +39,9 @@ TEST(SolverLimit, OneEvaluationFallsBackSafelyPastTheChair) {
   int blended = 0, projected = 0, safe_stops = 0, over_budget = 0;
   for (const ProbeRecord& p : r.probe->records()) {
     if (p.solver_evaluations > 0) ++blended;
-    // (with a fallback, the count also includes the projection's candidates)
-    if (p.fallback == Fallback::none && p.solver_evaluations > 1) ++over_budget;
+    // (with a fallback, the count also includes the projection's candidates; where SLSQP was not
+    // asked it is the projection's count alone)
+    if (p.solver_slsqp_called && p.fallback == Fallback::none && p.solver_evaluations > 1) ++over_budget;
     projected += p.fallback == Fallback::projection;
     safe_stops += p.fallback == Fallback::safe_stop;
   }

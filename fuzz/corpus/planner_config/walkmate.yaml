@@ -321,13 +321,20 @@ blend:
   # With east/west mapped to turning, the robot may still slide this much sideways on its own to
   # keep clear of a wall it passes. (m/s, in [0, 0.2])
   lateral_correction_mps: 0.05
-  # exact: the closed-form active-set projection (real-time default); slsqp: NLopt's SLSQP. (exact |
+  # slsqp: also the rotation-aware clearance rule; where the exact answer breaks it NLopt's SLSQP
+  # solves the blend (one malloc per call), checked, the exact answer as fallback; exact: the
+  # closed-form active-set projection alone (allocation-free, linear clearance rule). (exact |
   # slsqp)
-  solver: exact
-  # SLSQP's budget of objective evaluations. ([1, 100000])
+  solver: slsqp
+  # slsqp: keep the footprint at its predicted pose after horizon_s, rotation included,
+  # stop_distance_m clear of the nearest obstacle's plane.
+  rotation_clearance: true
+  # SLSQP's hard budget of objective evaluations (the cap that binds; beyond it: the exact
+  # fallback). ([1, 100000])
   max_evaluations: 60
-  # SLSQP's wall-clock budget. (s, in [1e-06, 1])
-  max_time_s: 0.002
+  # SLSQP's wall-clock safety net, far above what max_evaluations take (a clock limit would make
+  # simulated runs nondeterministic). (s, in [1e-06, 1])
+  max_time_s: 0.005
   # Feasibility tolerance of the final check. (m/s, in [1e-15, 0.001])
   tolerance: 1e-09
 

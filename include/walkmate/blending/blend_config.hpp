@@ -6,8 +6,10 @@
 // subject to the hard constraints documented on Blender (blender.hpp).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "walkmate/core/compliance.hpp"
+#include "walkmate/core/geometry.hpp"
 #include "walkmate/core/limits.hpp"
 
 namespace walkmate {
@@ -18,11 +20,15 @@ enum class AccelMode : std::uint8_t {
   per_axis,  ///< |vx - vx_prev| and |vy - vy_prev| each <= max_accel * dt (a box)
 };
 
-/// Which solver computes the blend. Both give the same optimum (within tolerance); see
-/// Blender for why the exact one is the real-time default.
+/// Which solver computes the blend (see Blender).
 enum class BlendSolver : std::uint8_t {
-  exact,  ///< closed-form active-set projection (allocation-free, deterministic cost)
-  slsqp,  ///< NLopt LD_SLSQP with analytic gradients; nlopt_optimize allocates per call
+  /// closed-form active-set projection: allocation-free, deterministic cost; the linear
+  /// clearance rule only (it separates omega from the plane)
+  exact,
+  /// the exact problem plus the rotation-aware pose rule (rotation_clearance): the exact answer
+  /// where it keeps that rule, else NLopt LD_SLSQP (analytic gradients, warm-started from the
+  /// last command), the exact answer as its fallback; nlopt_optimize mallocs once per call
+  slsqp,
 };
 
 /// The blend's own settings (the controller's configuration tree holds these).
@@ -48,9 +54,14 @@ struct BlendSettings {
   /// translates the base (the intent maps it to turning). Without it a wall whose nearest point
   /// lies slightly ahead caps the forward speed near zero (the directional rule) in corridors.
   double lateral_correction_mps = 0.0;
-  BlendSolver solver = BlendSolver::exact;
-  int max_evaluations = 60;       ///< SLSQP hard budget (objective evaluations), >= 1
-  double max_time_s = 0.002;      ///< SLSQP hard wall-clock budget (s), > 0
+  BlendSolver solver = BlendSolver::slsqp;
+  /// slsqp: also keep the footprint at its predicted pose after horizon_s, rotation included,
+  /// d_stop clear of the nearest obstacle's plane (BlendConfig::footprint; pose_clearance.hpp).
+  bool rotation_clearance = true;
+  int max_evaluations = 60;       ///< SLSQP hard budget (objective evaluations), >= 1: the cap
+                                  ///< that binds (a run's result must not depend on the clock)
+  double max_time_s = 0.005;      ///< SLSQP wall-clock safety net (s), > 0: far above what
+                                  ///< max_evaluations take, so it binds only on a stalled machine
   double tolerance = 1e-9;        ///< feasibility tolerance (m/s) of the final check, > 0
 };
 
@@ -67,6 +78,9 @@ struct BlendConfig : BlendSettings {
                                   ///< reversed (finding 3), so "backward" is base +x
   bool allow_lateral = true;      ///< false: |vy| <= lateral_correction_mps (east/west mapped to
                                   ///< turning, finding 1)
+  /// The footprint polygon (base frame, inflated) the rotation-aware rule predicts; empty: no
+  /// such rule. At most 32 vertices. The shared controller fills it from its footprint.
+  std::vector<Vec2> footprint;
 };
 
 /// Empty when valid; else "blend.<key> = value: rule" (limits.* and compliance.* as theirs).

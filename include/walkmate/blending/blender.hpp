@@ -10,22 +10,30 @@
 //                asks, R_c(d) times less, reached as fast as the deceleration limit allows)
 //   clearance    d + T (g . v) >= d_stop  (linearised with the clearance gradient g); when
 //                d < d_stop already: n . v <= 0 (no motion toward the obstacle at all)
+//   pose         (solver slsqp, with a footprint) the footprint at its predicted pose after T,
+//                the command held along its arc, rotation included, keeps d_stop from the
+//                nearest obstacle's plane (src/blending/pose_clearance.hpp)
 //   backward     vx >= 0 when backward motion is switched off
 //   lateral      vy = 0 when east/west is mapped to turning
 //
-// Why the exact solver is the default: the objective's Hessian is 2 (1 + w_s) W with
-// W = diag(1, 1, r^2), so the problem is the W-weighted projection of
+// The exact solver: the objective's Hessian is 2 (1 + w_s) W with W = diag(1, 1, r^2), so
+// without the pose rule the problem is the W-weighted projection of
 //   u* = (R u_h + (1 - R) u_c + w_s u_prev) / (1 + w_s)
 // onto a convex set that separates into a planar part (a disc, a disc or box, half-planes)
 // and an interval for omega. The planar projection is solved exactly by enumerating the
-// candidate active sets (at most two constraints are active in the plane). NLopt's SLSQP
-// (selectable, same problem with analytic gradients) allocates inside nlopt_optimize, which
-// the real-time step must not do; it is kept as the cross-check the tests compare against.
+// candidate active sets (at most two constraints are active in the plane).
 //
-// After every solve the answer is checked against every constraint. On failure or violation
-// the fallback is the exact projection of the best candidate (u*), and if the constraint set
-// is empty (e.g. an obstacle appeared inside the stop distance while the base moves toward it
-// faster than one cycle can undo), a safe stop that decelerates at the acceleration limit.
+// The pose rule couples omega with the plane (it is not convex), which the projection cannot
+// express: NLopt's SLSQP solves it (analytic gradients, warm-started from the last command,
+// max_evaluations as the binding cap). SLSQP's problem is the exact one plus the pose rule, so
+// where the exact answer keeps the rule it is SLSQP's optimum too, and NLopt is not asked.
+// nlopt_optimize mallocs once per call (its work arrays, freed before it returns): the only
+// allocation of the step (BlendOutput::slsqp_called says when).
+//
+// SLSQP's answer is checked against every constraint. On failure or violation the fallback is
+// the exact projection of the best candidate (u*), and if the constraint set is empty (e.g. an
+// obstacle appeared inside the stop distance while the base moves toward it faster than one
+// cycle can undo), a safe stop that decelerates at the acceleration limit.
 #include <memory>
 #include <string>
 
@@ -63,6 +71,7 @@ struct BlendOutput {
   ActiveConstraint active_constraint = ActiveConstraint::none;
   Fallback fallback = Fallback::none;
   int evaluations = 0;        ///< objective evaluations (SLSQP) or candidates tested (exact)
+  bool slsqp_called = false;  ///< NLopt's SLSQP was asked this blend (nlopt_optimize's one malloc)
   double objective = 0.0;     ///< value of the blend objective at `command`
 };
 
@@ -80,7 +89,8 @@ class Blender {
   bool configured() const noexcept;
   const BlendConfig& config() const noexcept;
 
-  /// One blend. noexcept, allocation-free in the exact mode. Returns
+  /// One blend. noexcept; allocates only inside nlopt_optimize (one malloc when slsqp_called).
+  /// Returns
   ///   ok, limited (the guard's speed limit shaped the command), collision_predicted (no
   ///   command satisfies the clearance rules: safe stop), optimisation_failed (non-finite
   ///   input or no admissible command: safe stop), not_configured.

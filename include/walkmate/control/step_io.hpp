@@ -70,6 +70,7 @@ struct StepOutput {
   ActiveConstraint active_constraint = ActiveConstraint::none;
   Fallback fallback = Fallback::none;
   int solver_evaluations = 0;
+  bool solver_slsqp_called = false;  ///< the blend asked NLopt's SLSQP (its one malloc this step)
   double step_duration_s = 0.0;  ///< wall-clock time of this step
   FollowedPersonOutput followed_person;
 };
