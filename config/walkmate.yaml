@@ -321,11 +321,11 @@ blend:
   # With east/west mapped to turning, the robot may still slide this much sideways on its own to
   # keep clear of a wall it passes. (m/s, in [0, 0.2])
   lateral_correction_mps: 0.05
-  # slsqp: also the rotation-aware clearance rule; where the exact answer breaks it NLopt's SLSQP
-  # solves the blend (one malloc per call), checked, the exact answer as fallback; exact: the
-  # closed-form active-set projection alone (allocation-free, linear clearance rule). (exact |
-  # slsqp)
-  solver: slsqp
+  # exact: the closed-form active-set projection (allocation-free, linear clearance rule; the
+  # default); slsqp: also the rotation-aware clearance rule: where the exact answer breaks it
+  # NLopt's SLSQP solves the blend (one malloc per call), checked, the exact answer as fallback.
+  # (exact | slsqp)
+  solver: exact
   # slsqp: keep the footprint at its predicted pose after horizon_s, rotation included,
   # stop_distance_m clear of the nearest obstacle's plane.
   rotation_clearance: true

@@ -151,7 +151,7 @@ void BM_BlendSlsqp(benchmark::State& state) {
   cfg.solver = BlendSolver::slsqp;
   run(state, cfg);
 }
-// The shared controller's default: SLSQP with the rotation-aware rule on Pepper's shell.
+// blend.solver = slsqp in the shared controller: the rotation-aware rule on Pepper's shell.
 void BM_BlendSlsqpRotationAware(benchmark::State& state) {
   BlendConfig cfg;
   cfg.allow_backward = false;

@@ -100,8 +100,8 @@ void BM_ControlStep(benchmark::State& state, const char* file, const char* contr
 
 }  // namespace
 
-// blend: the configured default (the SLSQP blend); blend_exact: the exact projection alone.
+// blend: the configured default (the exact blend); blend_slsqp: with the rotation-aware rule.
 BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor, "care_home_corridor_straight.yaml", "blend")->Iterations(20000);
-BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor_exact, "care_home_corridor_straight.yaml", "blend_exact")
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor_slsqp, "care_home_corridor_straight.yaml", "blend_slsqp")
     ->Iterations(20000);
 BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair, "care_home_chair.yaml", "blend")->Iterations(20000);

@@ -29,9 +29,9 @@ void fields(V& v, BlendSettings& c) {
            "With east/west mapped to turning, the robot may still slide this much sideways on its own to keep "
            "clear of a wall it passes.");
   v.choice("solver", c.solver, kBlendSolverNames,
-           "slsqp: also the rotation-aware clearance rule; where the exact answer breaks it NLopt's SLSQP "
-           "solves the blend (one malloc per call), checked, the exact answer as fallback; exact: the "
-           "closed-form active-set projection alone (allocation-free, linear clearance rule).");
+           "exact: the closed-form active-set projection (allocation-free, linear clearance rule; the "
+           "default); slsqp: also the rotation-aware clearance rule: where the exact answer breaks it "
+           "NLopt's SLSQP solves the blend (one malloc per call), checked, the exact answer as fallback.");
   v.flag("rotation_clearance", c.rotation_clearance,
          "slsqp: keep the footprint at its predicted pose after horizon_s, rotation included, stop_distance_m "
          "clear of the nearest obstacle's plane.");

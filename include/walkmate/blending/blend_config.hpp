@@ -20,7 +20,8 @@ enum class AccelMode : std::uint8_t {
   per_axis,  ///< |vx - vx_prev| and |vy - vy_prev| each <= max_accel * dt (a box)
 };
 
-/// Which solver computes the blend (see Blender).
+/// Which solver computes the blend (see Blender). exact is the default: on the campaigns the
+/// rotation-aware rule kept more clearance but lost more walks (follow mode falling behind).
 enum class BlendSolver : std::uint8_t {
   /// closed-form active-set projection: allocation-free, deterministic cost; the linear
   /// clearance rule only (it separates omega from the plane)
@@ -54,7 +55,7 @@ struct BlendSettings {
   /// translates the base (the intent maps it to turning). Without it a wall whose nearest point
   /// lies slightly ahead caps the forward speed near zero (the directional rule) in corridors.
   double lateral_correction_mps = 0.0;
-  BlendSolver solver = BlendSolver::slsqp;
+  BlendSolver solver = BlendSolver::exact;
   /// slsqp: also keep the footprint at its predicted pose after horizon_s, rotation included,
   /// d_stop clear of the nearest obstacle's plane (BlendConfig::footprint; pose_clearance.hpp).
   bool rotation_clearance = true;

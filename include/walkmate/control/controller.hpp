@@ -21,7 +21,7 @@ class Controller {
   /// The therapist's walking course (map frame), or empty for none. Not real-time.
   virtual void set_route(const std::vector<Vec2>& route) { (void)route; }
   /// One control cycle: never throws, never blocks, allocates nothing of its own (the shared
-  /// controller's SLSQP blend: one malloc inside NLopt when asked). Any bad, stale or missing
+  /// controller with blend.solver = slsqp: one malloc inside NLopt when asked). Any bad, stale or missing
   /// input yields a safe (decelerating) stop and a status that says why.
   virtual Status step(const StepInput& in, StepOutput& out) noexcept = 0;
 };

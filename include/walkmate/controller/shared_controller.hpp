@@ -24,9 +24,9 @@
 // therapist has unlocked motion, and nothing blocks the way (the blend's constraints);
 // non_assisted = the push, limited to the motion limits, nothing else; follow = the follow
 // target through the same blend. configure() may allocate and throws InputError; step() is
-// noexcept and never waits for the planner thread; it allocates only inside nlopt_optimize, one
-// malloc in a step whose blend asks SLSQP (StepOutput::solver_slsqp_called; none with
-// blend.solver = exact). The configuration is one tree
+// noexcept and never waits for the planner thread; with the default blend.solver = exact it
+// never allocates, with slsqp only inside nlopt_optimize: one malloc in a step whose blend asks
+// SLSQP (StepOutput::solver_slsqp_called). The configuration is one tree
 // (controller_config.hpp), read from one file by load_controller_config().
 #include <memory>
 #include <string>
