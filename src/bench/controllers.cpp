@@ -71,6 +71,12 @@ SharedControllerConfig blend_config(const ControllerSetup& setup) {
   return c;
 }
 
+std::unique_ptr<Controller> shared_controller(const ControllerSetup& setup, const SharedControllerConfig& config) {
+  auto c = std::make_unique<SharedController>();
+  c->configure(config, std::make_shared<const OccupancyGrid>(setup.prior_map));
+  return c;
+}
+
 struct Entry {
   std::string name;
   ControllerFactory make;
@@ -78,28 +84,19 @@ struct Entry {
 
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
-      {"blend",
-       [](const ControllerSetup& s) {
-         auto c = std::make_unique<SharedController>();
-         c->configure(blend_config(s), std::make_shared<const OccupancyGrid>(s.prior_map));
-         return std::unique_ptr<Controller>(std::move(c));
-       }},
+      {"blend", [](const ControllerSetup& s) { return shared_controller(s, blend_config(s)); }},
       // The blend's two solvers side by side (blend: the configured default).
       {"blend_exact",
        [](const ControllerSetup& s) {
          SharedControllerConfig config = blend_config(s);
          config.blend.solver = BlendSolver::exact;
-         auto c = std::make_unique<SharedController>();
-         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
-         return std::unique_ptr<Controller>(std::move(c));
+         return shared_controller(s, config);
        }},
       {"blend_slsqp",
        [](const ControllerSetup& s) {
          SharedControllerConfig config = blend_config(s);
          config.blend.solver = BlendSolver::slsqp;
-         auto c = std::make_unique<SharedController>();
-         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
-         return std::unique_ptr<Controller>(std::move(c));
+         return shared_controller(s, config);
        }},
       {"blend_threaded",
        // The robot's configuration: the planner on its own thread, the step never blocks nor
@@ -107,9 +104,7 @@ const std::vector<Entry>& registry() {
        [](const ControllerSetup& s) {
          SharedControllerConfig config = blend_config(s);
          config.inline_planning = false;
-         auto c = std::make_unique<SharedController>();
-         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
-         return std::unique_ptr<Controller>(std::move(c));
+         return shared_controller(s, config);
        }},
       {"non_assisted",
        [](const ControllerSetup& s) {

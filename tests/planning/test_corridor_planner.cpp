@@ -55,6 +55,20 @@ void pick_pair(const test::LoadedMap& m, Vec2& a, Vec2& b) {
   FAIL() << "no pair";
 }
 
+// m with b closed in by a ring of occupied cells (no path reaches it).
+test::LoadedMap closed_in(const test::LoadedMap& m, Vec2 b) {
+  test::LoadedMap closed;
+  closed.grid = std::make_shared<OccupancyGrid>(*m.grid);
+  for (int r = 0; r < closed.grid->height(); ++r)
+    for (int c = 0; c < closed.grid->width(); ++c) {
+      const double d = norm(closed.grid->cell_center(c, r) - b);
+      if (d > 0.5 && d < 0.65) closed.grid->set(c, r, Cell::occupied);
+    }
+  closed.field = std::make_shared<DistanceField>();
+  closed.field->build(*closed.grid);
+  return closed;
+}
+
 }  // namespace
 
 TEST(CorridorPlanner, RouteCorridorAndReplanAfterTheCorridorIsBlocked) {
@@ -103,18 +117,10 @@ TEST(CorridorPlanner, NoValidPathMeansNoCorridor) {
   const auto m = test::load_map("g4s_office");
   Vec2 a, b;
   pick_pair(m, a, b);
-  // Close the goal in with a ring of occupied cells.
-  auto closed = std::make_shared<OccupancyGrid>(*m.grid);
-  for (int r = 0; r < closed->height(); ++r)
-    for (int c = 0; c < closed->width(); ++c) {
-      const double d = norm(closed->cell_center(c, r) - b);
-      if (d > 0.5 && d < 0.65) closed->set(c, r, Cell::occupied);
-    }
-  auto field = std::make_shared<DistanceField>();
-  field->build(*closed);
+  const test::LoadedMap closed = closed_in(m, b);
   CorridorPlanner planner;
   planner.configure(config());
-  planner.set_map(closed, field);
+  planner.set_map(closed.grid, closed.field);
   planner.set_route({{b.x, b.y, 0.0}});
   planner.start();
   const PlanRequest req{{a.x, a.y, 0.0}, {}, 0.0};
@@ -131,17 +137,10 @@ TEST(CorridorPlanner, AfterAFailureRetriesAQuarterSecondOfStepTimeLater) {
   const auto m = test::load_map("g4s_office");
   Vec2 a, b;
   pick_pair(m, a, b);
-  auto closed = std::make_shared<OccupancyGrid>(*m.grid);
-  for (int r = 0; r < closed->height(); ++r)
-    for (int c = 0; c < closed->width(); ++c) {
-      const double d = norm(closed->cell_center(c, r) - b);
-      if (d > 0.5 && d < 0.65) closed->set(c, r, Cell::occupied);
-    }
-  auto field = std::make_shared<DistanceField>();
-  field->build(*closed);
+  const test::LoadedMap closed = closed_in(m, b);
   CorridorPlanner planner;
   planner.configure(config());
-  planner.set_map(closed, field);
+  planner.set_map(closed.grid, closed.field);
   planner.set_route({{b.x, b.y, 0.0}});
   planner.start_inline();
   const auto plan_at = [&](double stamp) {
