@@ -65,6 +65,15 @@ SharedControllerConfig blend_config(const ControllerSetup& setup) {
   // machine's load does not change the corridor.
   c.planning.seed = static_cast<unsigned long>(setup.scenario.seed) + 1;
   c.planning.time_budget = 0.1;
+  // The blend's evaluation cap bounds its work; its wall-clock safety net would make a run depend
+  // on the machine's load when the simulation shares it (on the robot the step's thread has it).
+  c.blend.max_time_s = 1.0;
+  return c;
+}
+
+std::unique_ptr<Controller> shared_controller(const ControllerSetup& setup, const SharedControllerConfig& config) {
+  auto c = std::make_unique<SharedController>();
+  c->configure(config, std::make_shared<const OccupancyGrid>(setup.prior_map));
   return c;
 }
 
@@ -75,11 +84,19 @@ struct Entry {
 
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
-      {"blend",
+      {"blend", [](const ControllerSetup& s) { return shared_controller(s, blend_config(s)); }},
+      // The blend's two solvers side by side (blend: the configured default).
+      {"blend_exact",
        [](const ControllerSetup& s) {
-         auto c = std::make_unique<SharedController>();
-         c->configure(blend_config(s), std::make_shared<const OccupancyGrid>(s.prior_map));
-         return std::unique_ptr<Controller>(std::move(c));
+         SharedControllerConfig config = blend_config(s);
+         config.blend.solver = BlendSolver::exact;
+         return shared_controller(s, config);
+       }},
+      {"blend_slsqp",
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.blend.solver = BlendSolver::slsqp;
+         return shared_controller(s, config);
        }},
       {"blend_threaded",
        // The robot's configuration: the planner on its own thread, the step never blocks nor
@@ -87,9 +104,7 @@ const std::vector<Entry>& registry() {
        [](const ControllerSetup& s) {
          SharedControllerConfig config = blend_config(s);
          config.inline_planning = false;
-         auto c = std::make_unique<SharedController>();
-         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
-         return std::unique_ptr<Controller>(std::move(c));
+         return shared_controller(s, config);
        }},
       {"non_assisted",
        [](const ControllerSetup& s) {
