@@ -70,5 +70,6 @@ walkmate_add_micro_benchmark(bench_intent MODULES intent body SOURCES ${CMAKE_CU
 walkmate_add_micro_benchmark(bench_sim MODULES bench SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_sim.cpp)
 target_compile_definitions(bench_sim PRIVATE WALKMATE_BENCH_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 walkmate_add_micro_benchmark(bench_grid_search MODULES planning SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_grid_search.cpp)
+walkmate_add_micro_benchmark(bench_world_model MODULES clearance perception SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_world_model.cpp)
 walkmate_add_micro_benchmark(bench_control_step MODULES bench controller SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/micro/bench_control_step.cpp)
 # <- further micro benchmarks go here

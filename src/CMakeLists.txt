@@ -2,11 +2,12 @@
 walkmate_add_module(core DEPS yaml-cpp Eigen3::Eigen)
 walkmate_add_module(map USES core DEPS PNG::PNG)
 walkmate_add_module(scenario USES core map)
-# The step's footprint clearance runs FCL's GJK / EPA (libccd) as its narrow phase.
-walkmate_add_module(clearance USES core map DEPS fcl)
+walkmate_add_module(perception USES core map DEPS octomap octomath)
+# The step's footprint clearance runs FCL's GJK / EPA (libccd) as its narrow phase; its window
+# may follow perception's OctoMap world model.
+walkmate_add_module(clearance USES core map perception DEPS fcl)
 # The follow law measures the person from the footprint and checks its place in the prior map.
 walkmate_add_module(follow USES core map clearance DEPS Eigen3::Eigen)
-walkmate_add_module(perception USES core map DEPS octomap octomath)
 walkmate_add_module(body USES core)
 walkmate_add_module(intent USES core)
 walkmate_add_module(control USES core map intent clearance follow)

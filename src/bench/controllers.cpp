@@ -91,6 +91,15 @@ const std::vector<Entry>& registry() {
          c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
          return std::unique_ptr<Controller>(std::move(c));
        }},
+      {"blend_octomap",
+       // The blend row with the window following the OctoMap world model (local_clearance.world_model).
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.clearance.world_model = WorldModel::octomap;
+         auto c = std::make_unique<SharedController>();
+         c->configure(config, std::make_shared<const OccupancyGrid>(s.prior_map));
+         return std::unique_ptr<Controller>(std::move(c));
+       }},
       {"non_assisted",
        [](const ControllerSetup& s) {
          auto c = std::make_unique<NonAssistedController>();

@@ -37,6 +37,9 @@ void fields(V& v, FootprintConfig& c) {
 inline constexpr schema::Option<ClearanceSolver> kClearanceSolverNames[] = {
     {"fcl", ClearanceSolver::fcl}, {"fcl_epa", ClearanceSolver::fcl_epa}, {"analytic", ClearanceSolver::analytic}};
 
+inline constexpr schema::Option<WorldModel> kWorldModelNames[] = {{"hits", WorldModel::hits},
+                                                                   {"octomap", WorldModel::octomap}};
+
 template <class V>
 void fields(V& v, LocalClearanceConfig& c) {
   using schema::above;
@@ -76,6 +79,25 @@ void fields(V& v, LocalClearanceConfig& c) {
            "way is clear.");
   v.rule(c.unmapped_recent_s <= c.hit_lifetime_s, "unmapped_recent_s", c.unmapped_recent_s,
          "must be <= hit_lifetime_s");
+  v.choice("world_model", c.world_model, kWorldModelNames,
+           "Where the window's live hits come from. hits: the window's own ring of raw hits, a beam erases what it "
+           "passes through (default); octomap: an OctoMap of every laser, sonar, infrared and bumper reading "
+           "(ray-cast clearing, log-odds per sensor, the footprint's height band), the window following the "
+           "columns OctoMap's change detection reports.");
+  const auto probability = in(0.01, 0.99);
+  v.number("octomap_laser_hit", c.octomap_laser_hit, probability, "", "octomap: P(occupied) where a laser beam ends.");
+  v.number("octomap_laser_miss", c.octomap_laser_miss, probability, "", "octomap: P(occupied) where a laser beam passes.");
+  v.number("octomap_sonar_hit", c.octomap_sonar_hit, probability, "", "octomap: P(occupied) on a sonar echo's arc.");
+  v.number("octomap_sonar_miss", c.octomap_sonar_miss, probability, "", "octomap: P(occupied) inside a sonar's cone short of the echo.");
+  v.number("octomap_infrared_hit", c.octomap_infrared_hit, probability, "", "octomap: P(occupied) along a firing infrared spot's axis.");
+  v.number("octomap_clamp_min", c.octomap_clamp_min, probability, "", "octomap: the lowest P(occupied) a cell keeps.");
+  v.number("octomap_clamp_max", c.octomap_clamp_max, probability, "", "octomap: the highest P(occupied) a cell keeps.");
+  v.rule(c.octomap_clamp_min < 0.5 && c.octomap_clamp_max > 0.5, "octomap_clamp_max", c.octomap_clamp_max,
+         "the clamps must straddle 0.5 (min < 0.5 < max)");
+  v.rule(c.octomap_laser_hit > 0.5 && c.octomap_sonar_hit > 0.5 && c.octomap_infrared_hit > 0.5, "octomap_laser_hit",
+         c.octomap_laser_hit, "hits must be > 0.5");
+  v.rule(c.octomap_laser_miss < 0.5 && c.octomap_sonar_miss < 0.5, "octomap_laser_miss", c.octomap_laser_miss,
+         "misses must be < 0.5");
 }
 
 }  // namespace walkmate

@@ -9,6 +9,7 @@
 
 #include "clearance/cell_queries.hpp"
 #include "clearance/clearance_fields.hpp"
+#include "perception/octomap_world.hpp"
 #include "walkmate/core/error.hpp"
 
 namespace walkmate {
@@ -44,6 +45,11 @@ void for_each_held_in_row(const std::int64_t* hit_key, int n, std::int64_t gx0, 
 }  // namespace
 
 std::string check(const LocalClearanceConfig& c) { return schema::check_fields(c, "local_clearance"); }
+
+LocalClearanceMap::LocalClearanceMap() = default;
+LocalClearanceMap::~LocalClearanceMap() = default;
+LocalClearanceMap::LocalClearanceMap(LocalClearanceMap&&) noexcept = default;
+LocalClearanceMap& LocalClearanceMap::operator=(LocalClearanceMap&&) noexcept = default;
 
 void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Footprint& footprint,
                                   const SensorLayout& layout, const OccupancyGrid* prior) {
@@ -91,6 +97,23 @@ void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Foot
   prior_padded_.assign(padded * padded, 0);
   prior_window_valid_ = false;
   live_count_ = 0;
+  world_.reset();
+  if (config.world_model == WorldModel::octomap) {
+    perception_detail::OctomapWorldConfig w;
+    w.resolution_m = res_;
+    w.anchor = anchor_;
+    w.band_min_z_m = layout_.band_min_z_m;
+    w.band_max_z_m = layout_.band_max_z_m;
+    w.laser_hit = config.octomap_laser_hit, w.laser_miss = config.octomap_laser_miss;
+    w.sonar_hit = config.octomap_sonar_hit, w.sonar_miss = config.octomap_sonar_miss;
+    w.infrared_hit = config.octomap_infrared_hit;
+    w.clamp_min = config.octomap_clamp_min, w.clamp_max = config.octomap_clamp_max;
+    // Past the longest lifetime a hit counts for, and outside the window, the tree forgets.
+    w.forget_after_s = config.unseen_hit_lifetime_s;
+    w.rolling_half_extent_m = 0.5 * config.size_m + 2.0 * res_;
+    world_ = std::make_unique<perception_detail::OctomapWorld>();
+    world_->configure(w);
+  }
   configured_ = true;
 }
 
@@ -101,7 +124,10 @@ std::size_t LocalClearanceMap::slot_of(std::int64_t gx, std::int64_t gy) const n
 }
 
 void LocalClearanceMap::mark_hit(Vec2 p, double stamp, bool laser) noexcept {
-  const std::int64_t gx = floor_cell((p.x - anchor_.x) / res_), gy = floor_cell((p.y - anchor_.y) / res_);
+  mark_hit_cell(floor_cell((p.x - anchor_.x) / res_), floor_cell((p.y - anchor_.y) / res_), stamp, laser);
+}
+
+void LocalClearanceMap::mark_hit_cell(std::int64_t gx, std::int64_t gy, double stamp, bool laser) noexcept {
   // Only cells inside the current window: outside ones would take over a window cell's slot.
   if (gx < gx0_ || gy < gy0_ || gx >= gx0_ + n_ || gy >= gy0_ + n_) return;
   const std::size_t s = slot_of(gx, gy);
@@ -251,74 +277,8 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   gy0_ = floor_cell((map_T_base.y - anchor_.y) / res_) - n_ / 2;
   origin_ = anchor_ + Vec2{static_cast<double>(gx0_) * res_, static_cast<double>(gy0_) * res_};
 
-  const std::size_t lasers = std::min(layout_.lasers.size(), static_cast<std::size_t>(kMaxLasers));
-  for (std::size_t i = 0; i < lasers; ++i) {
-    const Stamped<LaserFrame>& in = frame.lasers[i];
-    const LaserSpec& spec = layout_.lasers[i];
-    const Pose2 map_T_view = map_T_base * spec.base_T_sensor;
-    views_[i] = LaserView{map_T_view.position(), {std::cos(map_T_view.yaw), std::sin(map_T_view.yaw)},
-                          std::cos(0.5 * spec.fov_rad), spec.range_max_m};
-    if (!in.received() || !std::isfinite(in.stamp) || !(in.stamp > last_laser_stamp_[i])) continue;
-    if (in.value.beam_count != spec.beam_count) {
-      status = Status::input_invalid_laser;
-      continue;
-    }
-    bool valid = true;
-    for (int b = 0; b < spec.beam_count; ++b) {
-      const float r = in.value.ranges[static_cast<std::size_t>(b)];
-      valid = valid && !std::isnan(r) && r >= 0.0f;
-    }
-    if (!valid) {
-      status = Status::input_invalid_laser;
-      continue;
-    }
-    last_laser_stamp_[i] = in.stamp;
-    const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
-    const Vec2 o = map_T_sensor.position();
-    for (int b = 0; b < spec.beam_count; ++b) {
-      const double r = in.value.ranges[static_cast<std::size_t>(b)];
-      if (r < spec.range_min_m) continue;  // below the minimum range: no information
-      const bool hit = r < spec.range_max_m;
-      const double a = map_T_sensor.yaw + spec.beam_angle(b);
-      const Vec2 end = o + Vec2{std::cos(a), std::sin(a)} * (hit ? r : spec.range_max_m);
-      if (config_.clear_along_beams) clear_ray(o, end);
-      if (hit) mark_hit(end, in.stamp, true);
-    }
-  }
-  if (config_.use_sonars) {
-    const std::size_t sonars = std::min(layout_.sonars.size(), static_cast<std::size_t>(kMaxSonars));
-    for (std::size_t i = 0; i < sonars; ++i) {
-      const Stamped<SonarReading>& in = frame.sonars[i];
-      const SonarSpec& spec = layout_.sonars[i];
-      if (!in.received() || !std::isfinite(in.stamp) || !(in.stamp > last_sonar_stamp_[i])) continue;
-      const double r = in.value.range;
-      if (std::isnan(r) || r < 0.0) {
-        status = Status::input_invalid_sonar;
-        continue;
-      }
-      last_sonar_stamp_[i] = in.stamp;
-      if (r < spec.range_min_m || r >= spec.range_max_m) continue;
-      // The echo may come from anywhere in the cone: mark the whole arc (conservative).
-      const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
-      const int samples = std::clamp(static_cast<int>(std::ceil(r * spec.cone_rad / (0.5 * res_))) + 1, 2, kMaxSonarArcSamples);
-      for (int k = 0; k < samples; ++k) {
-        const double a = map_T_sensor.yaw - 0.5 * spec.cone_rad + spec.cone_rad * k / (samples - 1);
-        mark_hit(map_T_sensor.position() + Vec2{std::cos(a), std::sin(a)} * r, in.stamp, false);
-      }
-    }
-  }
-
-  if (config_.use_bumpers && frame.contacts.received() && std::isfinite(frame.contacts.stamp) &&
-      frame.contacts.stamp > last_contact_stamp_) {
-    last_contact_stamp_ = frame.contacts.stamp;
-    const std::size_t bumpers = std::min(layout_.bumpers.size(), static_cast<std::size_t>(kMaxBumpers));
-    for (std::size_t i = 0; i < bumpers; ++i) {
-      if (!frame.contacts.value.bumpers[i]) continue;
-      // Something touches the shell there: a hit one cell outside the bumper, along its facing.
-      const Pose2 map_T_bumper = map_T_base * layout_.bumpers[i].base_T_sensor;
-      mark_hit(map_T_bumper.position() + map_T_bumper.rotate_vector({0.5 * res_, 0.0}), frame.contacts.stamp, false);
-    }
-  }
+  insert_readings(map_T_base, frame, status);
+  if (world_) follow_world(now, map_T_base);
 
   // The window's obstacles: prior cells plus undecayed live hits. Ring-buffer slots advance
   // with the cell (no modulo per cell); an aligned prior is indexed directly. The unmapped
@@ -361,6 +321,115 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   unmapped_count_ = unmapped;
   field_.set_window(mask_.data(), Pose2{origin_.x, origin_.y, 0.0});
   return status;
+}
+
+// The frame's new readings: into the ring (hits) or into the OctoMap (octomap). Each source is
+// validated here either way; an invalid one is skipped and reported in status.
+void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFrame& frame, Status& status) noexcept {
+  if (world_) world_->begin_frame();
+  const std::size_t lasers = std::min(layout_.lasers.size(), static_cast<std::size_t>(kMaxLasers));
+  for (std::size_t i = 0; i < lasers; ++i) {
+    const Stamped<LaserFrame>& in = frame.lasers[i];
+    const LaserSpec& spec = layout_.lasers[i];
+    const Pose2 map_T_view = map_T_base * spec.base_T_sensor;
+    views_[i] = LaserView{map_T_view.position(), {std::cos(map_T_view.yaw), std::sin(map_T_view.yaw)},
+                          std::cos(0.5 * spec.fov_rad), spec.range_max_m};
+    if (!in.received() || !std::isfinite(in.stamp) || !(in.stamp > last_laser_stamp_[i])) continue;
+    if (in.value.beam_count != spec.beam_count) {
+      status = Status::input_invalid_laser;
+      continue;
+    }
+    bool valid = true;
+    for (int b = 0; b < spec.beam_count; ++b) {
+      const float r = in.value.ranges[static_cast<std::size_t>(b)];
+      valid = valid && !std::isnan(r) && r >= 0.0f;
+    }
+    if (!valid) {
+      status = Status::input_invalid_laser;
+      continue;
+    }
+    last_laser_stamp_[i] = in.stamp;
+    const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
+    const Vec2 o = map_T_sensor.position();
+    for (int b = 0; b < spec.beam_count; ++b) {
+      const double r = in.value.ranges[static_cast<std::size_t>(b)];
+      if (r < spec.range_min_m) continue;  // below the minimum range: no information
+      const bool hit = r < spec.range_max_m;
+      const double a = map_T_sensor.yaw + spec.beam_angle(b);
+      const Vec2 end = o + Vec2{std::cos(a), std::sin(a)} * (hit ? r : spec.range_max_m);
+      if (world_) {
+        world_->laser_beam(o, end, spec.height_m, hit, in.stamp);
+        continue;
+      }
+      if (config_.clear_along_beams) clear_ray(o, end);
+      if (hit) mark_hit(end, in.stamp, true);
+    }
+    if (world_) world_->commit_laser();
+  }
+  if (config_.use_sonars) {
+    const std::size_t sonars = std::min(layout_.sonars.size(), static_cast<std::size_t>(kMaxSonars));
+    for (std::size_t i = 0; i < sonars; ++i) {
+      const Stamped<SonarReading>& in = frame.sonars[i];
+      const SonarSpec& spec = layout_.sonars[i];
+      if (!in.received() || !std::isfinite(in.stamp) || !(in.stamp > last_sonar_stamp_[i])) continue;
+      const double r = in.value.range;
+      if (std::isnan(r) || r < 0.0) {
+        status = Status::input_invalid_sonar;
+        continue;
+      }
+      last_sonar_stamp_[i] = in.stamp;
+      const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
+      if (r < spec.range_min_m) continue;  // inside the blind zone: says nothing
+      if (world_) {
+        world_->sonar(map_T_sensor, spec, r, in.stamp);  // no echo carves the cone free
+        continue;
+      }
+      if (r >= spec.range_max_m) continue;
+      // The echo may come from anywhere in the cone: mark the whole arc (conservative).
+      const int samples = std::clamp(static_cast<int>(std::ceil(r * spec.cone_rad / (0.5 * res_))) + 1, 2, kMaxSonarArcSamples);
+      for (int k = 0; k < samples; ++k) {
+        const double a = map_T_sensor.yaw - 0.5 * spec.cone_rad + spec.cone_rad * k / (samples - 1);
+        mark_hit(map_T_sensor.position() + Vec2{std::cos(a), std::sin(a)} * r, in.stamp, false);
+      }
+    }
+  }
+
+  if (frame.contacts.received() && std::isfinite(frame.contacts.stamp) && frame.contacts.stamp > last_contact_stamp_) {
+    last_contact_stamp_ = frame.contacts.stamp;
+    if (world_) {
+      const std::size_t spots = std::min(layout_.infrared.size(), static_cast<std::size_t>(kMaxInfrared));
+      for (std::size_t i = 0; i < spots; ++i) {
+        world_->infrared(map_T_base * layout_.infrared[i].base_T_sensor, layout_.infrared[i], frame.contacts.value.infrared[i],
+                         frame.contacts.stamp);
+      }
+    }
+    const std::size_t bumpers = config_.use_bumpers ? std::min(layout_.bumpers.size(), static_cast<std::size_t>(kMaxBumpers)) : 0;
+    for (std::size_t i = 0; i < bumpers; ++i) {
+      if (!frame.contacts.value.bumpers[i]) continue;
+      // Something touches the shell there: a hit one cell outside the bumper, along its facing.
+      const Pose2 map_T_bumper = map_T_base * layout_.bumpers[i].base_T_sensor;
+      if (world_) {
+        world_->bumper(map_T_bumper, layout_.bumpers[i].height_m, frame.contacts.stamp);
+      } else {
+        mark_hit(map_T_bumper.position() + map_T_bumper.rotate_vector({0.5 * res_, 0.0}), frame.contacts.stamp, false);
+      }
+    }
+  }
+}
+
+// The ring follows the OctoMap: a column hit on an occupied voxel is a (renewed) hit, a column
+// whose last occupied voxel went free or was forgotten is cleared. Nothing else changed.
+void LocalClearanceMap::follow_world(double now, const Pose2& map_T_base) noexcept {
+  world_->finish_frame(now, map_T_base.position());
+  for (const perception_detail::ColumnEvent& e : world_->events()) {
+    if (e.gx < gx0_ || e.gy < gy0_ || e.gx >= gx0_ + n_ || e.gy >= gy0_ + n_) continue;
+    if (e.hit) {
+      mark_hit_cell(e.gx, e.gy, e.stamp, e.laser);
+    } else if (!e.occupied) {
+      const std::size_t s = slot_of(e.gx, e.gy);
+      if (hit_key_[s] == key_of(e.gx, e.gy)) hit_time_[s] = kNever;
+    }
+  }
 }
 
 bool LocalClearanceMap::seen_by_a_laser(Vec2 p) const noexcept {

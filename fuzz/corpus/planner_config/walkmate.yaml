@@ -115,6 +115,25 @@ clearance:
   # An unmapped hit stops the base only while it is this recent, so the stop lifts as soon as the
   # way is clear. (s, in (0, 600])
   unmapped_recent_s: 0.3
+  # Where the window's live hits come from. hits: the window's own ring of raw hits, a beam erases
+  # what it passes through (default); octomap: an OctoMap of every laser, sonar, infrared and bumper
+  # reading (ray-cast clearing, log-odds per sensor, the footprint's height band), the window
+  # following the columns OctoMap's change detection reports. (hits | octomap)
+  world_model: hits
+  # octomap: P(occupied) where a laser beam ends. (in [0.01, 0.99])
+  octomap_laser_hit: 0.75
+  # octomap: P(occupied) where a laser beam passes. (in [0.01, 0.99])
+  octomap_laser_miss: 0.35
+  # octomap: P(occupied) on a sonar echo's arc. (in [0.01, 0.99])
+  octomap_sonar_hit: 0.6
+  # octomap: P(occupied) inside a sonar's cone short of the echo. (in [0.01, 0.99])
+  octomap_sonar_miss: 0.45
+  # octomap: P(occupied) along a firing infrared spot's axis. (in [0.01, 0.99])
+  octomap_infrared_hit: 0.6
+  # octomap: the lowest P(occupied) a cell keeps. (in [0.01, 0.99])
+  octomap_clamp_min: 0.35
+  # octomap: the highest P(occupied) a cell keeps. (in [0.01, 0.99])
+  octomap_clamp_max: 0.85
 
 # The intent estimator (joint signals -> the person's push).
 intent:

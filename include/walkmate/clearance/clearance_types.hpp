@@ -19,6 +19,16 @@ enum class ClearanceSolver {
   analytic,
 };
 
+/// Where the live window's hits come from.
+enum class WorldModel {
+  /// The window's own ring of raw hits: a laser beam erases what it passes through, a hit
+  /// counts at once.
+  hits,
+  /// An OctoMap of every laser, sonar, infrared and bumper reading (ray-cast clearing, log-odds
+  /// per sensor, a 2.5D height band); the window follows the columns whose state it changes.
+  octomap,
+};
+
 /// Exact distance from the footprint at a pose to the nearest obstacle cell square.
 struct ClearanceResult {
   /// Signed distance (m): > 0 separation; <= 0 in contact, minus the deepest penetration depth

@@ -27,6 +27,9 @@ namespace walkmate {
 namespace clearance_detail {
 class FclNarrowPhase;  // internal: FCL's objects for the footprint (src/clearance/fcl_narrow_phase.hpp)
 }
+namespace perception_detail {
+class OctomapWorld;  // internal: the OctoMap world model (src/perception/octomap_world.hpp)
+}
 
 struct LocalClearanceConfig {
   double size_m = 6.0;           ///< window side (m), default 6; centred on the robot
@@ -55,6 +58,21 @@ struct LocalClearanceConfig {
   /// frames): the stop acts on what the lasers see now, so it lifts as soon as the way is
   /// clear; the clearance keeps every hit for hit_lifetime_s.
   double unmapped_recent_s = 0.3;
+  /// Where the window's live hits come from, default hits (see WorldModel).
+  WorldModel world_model = WorldModel::hits;
+  /// The OctoMap's inverse sensor models, P(occupied) for a cell a reading ends in (hit) or
+  /// passes through (miss). One laser hit turns a cell seen free occupied (hit beats clamp_min),
+  /// a cell seen occupied for long clears after three beams through it.
+  double octomap_laser_hit = 0.75;
+  double octomap_laser_miss = 0.35;
+  /// A sonar echo may come from anywhere on its 60 deg arc: weaker evidence both ways.
+  double octomap_sonar_hit = 0.6;
+  double octomap_sonar_miss = 0.45;
+  /// A firing infrared spot says something is on its axis within range, not where.
+  double octomap_infrared_hit = 0.6;
+  /// Log-odds clamping: how sure a cell can get, so that it can still change within a few readings.
+  double octomap_clamp_min = 0.35;
+  double octomap_clamp_max = 0.85;
 };
 
 /// Empty when usable; else "local_clearance.<key> = value: rule". The window must hold the
@@ -63,7 +81,10 @@ std::string check(const LocalClearanceConfig& config);
 
 class LocalClearanceMap {
  public:
-  LocalClearanceMap() = default;
+  LocalClearanceMap();
+  ~LocalClearanceMap();
+  LocalClearanceMap(LocalClearanceMap&&) noexcept;
+  LocalClearanceMap& operator=(LocalClearanceMap&&) noexcept;
   /// prior may be null (live obstacles only) or a map in the same map frame (copied).
   /// Throws InputError when the configuration, the footprint or the layout is unusable.
   void configure(const LocalClearanceConfig& config, const Footprint& footprint, const SensorLayout& layout,
@@ -72,7 +93,9 @@ class LocalClearanceMap {
 
   /// One cycle at time now (s): rolls the window to map_T_base, inserts the laser frames and
   /// sonar readings (and pressed bumpers) whose stamps are new (at map_T_base: the latency of one frame is neglected),
-  /// drops decayed hits, rebuilds the window's obstacles and distance field. Returns ok,
+  /// drops decayed hits, rebuilds the window's obstacles and distance field. With world_model
+  /// octomap the readings (infrared too) go into the OctoMap instead, and the window's hits
+  /// follow the columns it reports changed or hit: that allocates (OctoMap's nodes). Returns ok,
   /// not_configured, input_invalid_time, input_invalid_odometry, input_invalid_laser (a beam
   /// count different from the layout or a NaN / negative range: that frame is skipped, the rest
   /// still updates) or input_invalid_sonar.
@@ -120,9 +143,14 @@ class LocalClearanceMap {
   /// corridor (or the robot's own pose) for the planner. The gap drops the prior's own walls seen
   /// a cell or two off (localisation error, walls drawn thinner than they are). Nearest rings first when more than the capacity.
   void live_obstacles(LiveObstacles& out, double prior_gap_m) const noexcept;
+  /// world_model octomap: the OctoMap the window follows (tests, diagnostics); else null.
+  const perception_detail::OctomapWorld* world_model() const noexcept { return world_.get(); }
 
  private:
   void mark_hit(Vec2 map_point, double stamp, bool laser) noexcept;
+  void mark_hit_cell(std::int64_t gx, std::int64_t gy, double stamp, bool laser) noexcept;
+  void insert_readings(const Pose2& map_T_base, const SensorFrame& frame, Status& status) noexcept;
+  void follow_world(double now, const Pose2& map_T_base) noexcept;
   bool prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept;
   // The slot holds a laser hit of global cell (gx, gy) at most max_age_s old (now_ set).
   bool laser_hit(std::size_t slot, std::int64_t gx, std::int64_t gy, double max_age_s) const noexcept;
@@ -178,6 +206,8 @@ class LocalClearanceMap {
   DistanceField field_;
   // Made at configure() when clearance_solver is fcl; immutable after, so copies may share it.
   std::shared_ptr<const clearance_detail::FclNarrowPhase> fcl_;
+  // world_model octomap: the OctoMap the ring follows (null with hits).
+  std::unique_ptr<perception_detail::OctomapWorld> world_;
 };
 
 }  // namespace walkmate
