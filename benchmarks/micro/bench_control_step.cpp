@@ -6,7 +6,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "walkmate/bench/runner.hpp"
@@ -36,8 +38,11 @@ struct Recording {
   std::vector<StepInput> inputs;
 };
 
+// One recording per scenario file (the same inputs replayed into either controller).
 const Recording& recording(const char* file) {
-  static Recording r = [file] {
+  static std::map<std::string, Recording> recordings;
+  if (auto found = recordings.find(file); found != recordings.end()) return found->second;
+  return recordings[file] = [file] {
     Recording rec;
     rec.scenario = load_scenario(std::string(WALKMATE_MAPS_DIR) + "/scenarios/" + file);
     rec.grid = std::make_shared<OccupancyGrid>(load_map_server(rec.scenario.map_path));
@@ -49,13 +54,13 @@ const Recording& recording(const char* file) {
     rec.inputs = std::move(recorder.inputs);
     return rec;
   }();
-  return r;
 }
 
-void BM_ControlStep(benchmark::State& state, const char* file) {
+// controller: blend (world_model hits) or blend_octomap (the window follows the OctoMap).
+void BM_ControlStep(benchmark::State& state, const char* file, const char* controller_name) {
   const Recording& rec = recording(file);
   const SensorLayout layout = pepper_sensor_layout();
-  auto controller = bench::make_controller("blend", bench::ControllerSetup{rec.scenario, *rec.grid, layout});
+  auto controller = bench::make_controller(controller_name, bench::ControllerSetup{rec.scenario, *rec.grid, layout});
   controller->set_route(rec.scenario.route);
   std::vector<double> durations;
   durations.reserve(rec.inputs.size() * 4);
@@ -68,7 +73,7 @@ void BM_ControlStep(benchmark::State& state, const char* file) {
     if (++i == rec.inputs.size()) {
       // Start the walk again with a fresh controller (the clock must not go backwards).
       state.PauseTiming();
-      controller = bench::make_controller("blend", bench::ControllerSetup{rec.scenario, *rec.grid, layout});
+      controller = bench::make_controller(controller_name, bench::ControllerSetup{rec.scenario, *rec.grid, layout});
       controller->set_route(rec.scenario.route);
       i = 0;
       state.ResumeTiming();
@@ -83,5 +88,7 @@ void BM_ControlStep(benchmark::State& state, const char* file) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor, "care_home_corridor_straight.yaml")->Iterations(20000);
-BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair, "care_home_chair.yaml")->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor, "care_home_corridor_straight.yaml", "blend")->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair, "care_home_chair.yaml", "blend")->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor_octomap, "care_home_corridor_straight.yaml", "blend_octomap")->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair_octomap, "care_home_chair.yaml", "blend_octomap")->Iterations(20000);

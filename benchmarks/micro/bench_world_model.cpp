@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "walkmate/clearance/local_clearance_map.hpp"
 
@@ -51,6 +52,7 @@ SensorFrame frame_at(const SensorLayout& layout, const Pose2& base, double stamp
   }
   ContactSensors c;
   c.infrared[0] = true;  // one spot firing, one silent: both models run
+  c.bumpers[2] = true;   // and a bumper pressed
   f.contacts = stamped(stamp, c);
   return f;
 }
@@ -59,6 +61,8 @@ void BM_PepperFrameIntoWindow(benchmark::State& state) {
   const SensorLayout layout = pepper_sensor_layout();
   LocalClearanceConfig config;
   config.world_model = state.range(0) == 0 ? WorldModel::hits : WorldModel::octomap;
+  config.use_infrared = true;  // every source of the frame (octomap; hits has no infrared model)
+  config.use_sonars = state.range(1) != 0;
   LocalClearanceMap window;
   window.configure(config, Footprint(FootprintConfig{}), layout, nullptr);
   double t = 0.0;
@@ -70,10 +74,10 @@ void BM_PepperFrameIntoWindow(benchmark::State& state) {
     state.ResumeTiming();
     benchmark::DoNotOptimize(window.update(t, base, f));
   }
-  state.SetLabel(state.range(0) == 0 ? "hits" : "octomap");
+  state.SetLabel(std::string(state.range(0) == 0 ? "hits" : "octomap") + (state.range(1) != 0 ? "" : ", no sonars"));
   state.counters["live_cells"] = window.live_cells();
 }
-BENCHMARK(BM_PepperFrameIntoWindow)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Iterations(3000);
+BENCHMARK(BM_PepperFrameIntoWindow)->Args({0, 1})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMicrosecond)->Iterations(3000);
 
 }  // namespace
 

@@ -59,6 +59,10 @@ void fields(V& v, LocalClearanceConfig& c) {
   v.flag("clear_along_beams", c.clear_along_beams, "Laser beams erase the live hits they pass through.");
   v.flag("use_sonars", c.use_sonars, "Sonar echoes mark their arc (60 deg cone) at the range.");
   v.flag("use_bumpers", c.use_bumpers, "A pressed bumper marks a hit just outside the shell at the bumper.");
+  v.flag("use_infrared", c.use_infrared,
+         "octomap only: the infrared spots go into the OctoMap (a firing spot marks its whole axis, a silent one "
+         "carves it free). Off by default: a firing spot does not say where on its axis the obstacle is, so the "
+         "window would hold one at the shell beside everything the base passes within the spot's range.");
   v.flag("unknown_is_obstacle", c.unknown_is_obstacle, "Unknown prior cells (and outside the prior) block.");
   v.number("field_max_distance_m", c.field_max_distance_m, above(0.0, 40.0), "m", "Distance field saturation.");
   v.number("query_range_m", c.query_range_m, above(0.0, 20.0), "m",

@@ -396,7 +396,7 @@ void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFra
 
   if (frame.contacts.received() && std::isfinite(frame.contacts.stamp) && frame.contacts.stamp > last_contact_stamp_) {
     last_contact_stamp_ = frame.contacts.stamp;
-    if (world_) {
+    if (world_ && config_.use_infrared) {
       const std::size_t spots = std::min(layout_.infrared.size(), static_cast<std::size_t>(kMaxInfrared));
       for (std::size_t i = 0; i < spots; ++i) {
         world_->infrared(map_T_base * layout_.infrared[i].base_T_sensor, layout_.infrared[i], frame.contacts.value.infrared[i],

@@ -29,6 +29,8 @@ struct OctomapWorld::Impl {
   int band_lo_key = 0, layers = 0;  // z key of the band's lowest voxel, band voxels per column
   octomap::KeyRay ray;
   KeyDedup free_cells, hit_cells;  // one reading's (or one laser frame's) updates, each cell once
+  std::vector<octomap::OcTreeKey> sonar_voxels;  // the voxels sonar echoes made (see sonar())
+  KeyDedup sonar_seen;
   struct Hit {
     octomap::OcTreeKey key;
     double stamp;
@@ -166,6 +168,8 @@ void OctomapWorld::configure(const OctomapWorldConfig& config) {
   m.frame_hits.clear();
   m.frame_hits.reserve(4096);
   m.columns.clear();
+  m.sonar_voxels.clear();
+  m.sonar_voxels.reserve(4096);
   m.events.clear();
   m.events.reserve(4096);
   m.changed = 0;
@@ -209,33 +213,29 @@ void OctomapWorld::sonar(const Pose2& map_T_sensor, const SonarSpec& spec, doubl
       m.add_hit(m.to_tree(o + Vec2{std::cos(a), std::sin(a)} * r, z));
     }
   }
-  // The cone's inside: every cell of the sensor's layer whose centre lies in the sector (rays
-  // would pile up near the apex and leave gaps at the far end).
-  if (free_r > 0.0) {
-    double x0 = o.x, x1 = o.x, y0 = o.y, y1 = o.y;
-    for (int i = 0; i <= 8; ++i) {
-      const double a = map_T_sensor.yaw - half + spec.cone_rad * i / 8.0;
-      const Vec2 p = o + Vec2{std::cos(a), std::sin(a)} * free_r;
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-    }
-    octomap::OcTreeKey lo, hi;
-    if (m.tree->coordToKeyChecked(m.to_tree({x0 - res, y0 - res}, z), lo) && m.tree->coordToKeyChecked(m.to_tree({x1 + res, y1 + res}, z), hi)) {
-      const double cos_half = std::cos(half), ux = std::cos(map_T_sensor.yaw), uy = std::sin(map_T_sensor.yaw);
-      const Vec2 ot{o.x - m.cfg.anchor.x, o.y - m.cfg.anchor.y};
-      octomap::OcTreeKey k = lo;
-      for (unsigned kx = lo[0]; kx <= hi[0]; ++kx) {
-        k[0] = static_cast<octomap::key_type>(kx);
-        const double dx = m.tree->keyToCoord(k[0]) - ot.x;
-        for (unsigned ky = lo[1]; ky <= hi[1]; ++ky) {
-          k[1] = static_cast<octomap::key_type>(ky);
-          const double dy = m.tree->keyToCoord(k[1]) - ot.y;
-          const double d2 = dx * dx + dy * dy, along = dx * ux + dy * uy;
-          // Within free_r, and inside the cone: along >= |d| cos(half) (both sides squared, along >= 0).
-          if (d2 > free_r * free_r || (d2 > 0.0 && (along < 0.0 || along * along < d2 * cos_half * cos_half))) continue;
-          m.free_cells.insert(k);
-        }
-      }
-    }
+  // The cone's inside weakens the evidence already there: the sonar voxels (the only ones of the
+  // sonars' layers) whose centre lies in the sector. A miss on an unknown voxel would make a node
+  // per cell of a 3 m^2 cone for nothing the window reads. The list drops the voxels the tree
+  // forgot, and duplicates, as it goes.
+  octomap::OcTreeKey zk;
+  m.tree->coordToKeyChecked(m.to_tree(o, z), zk);
+  const double cos_half = std::cos(half), ux = std::cos(map_T_sensor.yaw), uy = std::sin(map_T_sensor.yaw);
+  const Vec2 ot{o.x - m.cfg.anchor.x, o.y - m.cfg.anchor.y};
+  m.sonar_seen.clear();
+  std::size_t kept = 0;
+  for (const octomap::OcTreeKey& k : m.sonar_voxels) {
+    if (m.tree->search(k) == nullptr || !m.sonar_seen.insert(k)) continue;
+    m.sonar_voxels[kept++] = k;
+    if (k[2] != zk[2] || m.hit_cells.contains(k)) continue;
+    const double dx = m.tree->keyToCoord(k[0]) - ot.x, dy = m.tree->keyToCoord(k[1]) - ot.y;
+    const double d2 = dx * dx + dy * dy, along = dx * ux + dy * uy;
+    // Within free_r, and inside the cone: along >= |d| cos(half) (both sides squared, along >= 0).
+    if (d2 > free_r * free_r || (d2 > 0.0 && (along < 0.0 || along * along < d2 * cos_half * cos_half))) continue;
+    m.free_cells.insert(k);
+  }
+  m.sonar_voxels.resize(kept);
+  for (const octomap::OcTreeKey& k : m.hit_cells.keys()) {
+    if (m.sonar_seen.insert(k)) m.sonar_voxels.push_back(k);
   }
   m.commit(m.lo_sonar_miss, m.lo_sonar_hit, stamp, false);
   m.begin();
@@ -326,7 +326,7 @@ void OctomapWorld::finish_frame(double now, Vec2 robot_map) {
   }
   // 4. The rolling bounds for the rest (free voxels, voxels above the band): the strips the
   // bounds left since the last frame, so the cost follows the motion, not the tree's size.
-  if (m.rolled) {
+  if (m.rolled && !(robot_map.x == m.last_centre.x && robot_map.y == m.last_centre.y)) {
     m.doomed.clear();
     const Vec2 c0 = m.last_centre;
     const auto strip = [&](double x0, double y0, double x1, double y1) {

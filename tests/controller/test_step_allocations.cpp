@@ -4,7 +4,9 @@
 
 #include "support/sanitizer.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 
@@ -73,4 +75,35 @@ TEST(StepAllocations, LiveObstaclesToThePlannerAllocateNothingOnTheStep) {
   for (int i = 0; i < 2000; ++i) step_with_obstacle(i);
   t_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
+}
+
+// local_clearance.world_model = octomap keeps the mapping in the step (deterministic in simulated
+// time, no hand-off latency), and OctoMap allocates its nodes and change-detection entries: the
+// step allocates only while the world it sees changes. Standing in a still scene it allocates
+// nothing; driving, the count per step is measured here (and printed).
+TEST(StepAllocations, TheOctomapWorldModelAllocatesOnlyWhileTheSceneChanges) {
+  if (WALKMATE_TEST_UNDER_SANITIZER) GTEST_SKIP() << "allocation counting is off under a sanitizer";
+  walkmate::SharedControllerConfig c = Loop::defaults();
+  c.clearance.world_model = walkmate::WorldModel::octomap;
+  Loop loop(c, walkmate::testing::corridor_grid(3.0));
+  for (int i = 0; i < 200; ++i) loop.step(forward_push(0.0));  // warm up, standing
+  g_allocations = 0;
+  t_counting = true;
+  for (int i = 0; i < 1000; ++i) loop.step(forward_push(0.0));
+  t_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0) << "standing still in a still scene";
+  long total = 0, most = 0;
+  int steps = 0;
+  for (int i = 0; i < 1500; ++i) {
+    g_allocations = 0;
+    t_counting = true;
+    loop.step(forward_push(18.0));
+    t_counting = false;
+    total += g_allocations.load();
+    most = std::max(most, g_allocations.load());
+    ++steps;
+  }
+  std::printf("octomap world model, driving: %.1f allocations per step on average, %ld at most (%d steps)\n",
+              static_cast<double>(total) / steps, most, steps);
+  EXPECT_GT(total, 0) << "driving into new cells makes nodes: the world model ran";
 }

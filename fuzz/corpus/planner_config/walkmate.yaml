@@ -98,6 +98,11 @@ clearance:
   use_sonars: true
   # A pressed bumper marks a hit just outside the shell at the bumper.
   use_bumpers: true
+  # octomap only: the infrared spots go into the OctoMap (a firing spot marks its whole axis, a
+  # silent one carves it free). Off by default: a firing spot does not say where on its axis the
+  # obstacle is, so the window would hold one at the shell beside everything the base passes within
+  # the spot's range.
+  use_infrared: false
   # Unknown prior cells (and outside the prior) block.
   unknown_is_obstacle: true
   # Distance field saturation. (m, in (0, 40])

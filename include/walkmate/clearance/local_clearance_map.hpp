@@ -46,6 +46,11 @@ struct LocalClearanceConfig {
   bool clear_along_beams = true; ///< laser beams erase live hits they pass through, default true
   bool use_sonars = true;        ///< sonar echoes mark their arc (60 deg cone) at the range, default true
   bool use_bumpers = true;       ///< a pressed bumper marks a hit just outside the shell at the bumper, default true
+  /// octomap only: the infrared spots go into the OctoMap, default false. A firing spot does not
+  /// say where on its axis the obstacle is, so its evidence lies on the whole axis, the nearest
+  /// cell a cell off the shell: beside every chair the base passes within the spot's range the
+  /// window would hold an obstacle at the shell. (Pepper's spots are unconfirmed, sensor_layout.cpp.)
+  bool use_infrared = false;
   bool unknown_is_obstacle = true; ///< unknown prior cells (and outside the prior) block, default true
   double field_max_distance_m = 2.0; ///< distance field saturation (m), default 2
   double query_range_m = 1.5;    ///< exact clearance range (m), default 1.5 (beyond: lower bound)
