@@ -215,23 +215,31 @@ void OctomapWorld::sonar(const Pose2& map_T_sensor, const SonarSpec& spec, doubl
   }
   // The cone's inside weakens the evidence already there: the sonar voxels (the only ones of the
   // sonars' layers) whose centre lies in the sector. A miss on an unknown voxel would make a node
-  // per cell of a 3 m^2 cone for nothing the window reads. The list drops the voxels the tree
-  // forgot, and duplicates, as it goes.
+  // per cell of a 3 m^2 cone for nothing the window reads. The list keeps the voxels a miss can
+  // still weaken: it drops those at clamp_min, those the tree forgot, duplicates, and those
+  // beyond the rolling bounds.
   octomap::OcTreeKey zk;
   m.tree->coordToKeyChecked(m.to_tree(o, z), zk);
   const double cos_half = std::cos(half), ux = std::cos(map_T_sensor.yaw), uy = std::sin(map_T_sensor.yaw);
   const Vec2 ot{o.x - m.cfg.anchor.x, o.y - m.cfg.anchor.y};
+  const double reach = m.cfg.rolling_half_extent_m + 1.0;  // from the sonar, past the bounds round the base
   m.sonar_seen.clear();
   std::size_t kept = 0;
   for (const octomap::OcTreeKey& k : m.sonar_voxels) {
-    if (m.tree->search(k) == nullptr || !m.sonar_seen.insert(k)) continue;
-    m.sonar_voxels[kept++] = k;
-    if (k[2] != zk[2] || m.hit_cells.contains(k)) continue;
     const double dx = m.tree->keyToCoord(k[0]) - ot.x, dy = m.tree->keyToCoord(k[1]) - ot.y;
+    if (std::fabs(dx) > reach || std::fabs(dy) > reach || !m.sonar_seen.insert(k)) continue;
     const double d2 = dx * dx + dy * dy, along = dx * ux + dy * uy;
     // Within free_r, and inside the cone: along >= |d| cos(half) (both sides squared, along >= 0).
-    if (d2 > free_r * free_r || (d2 > 0.0 && (along < 0.0 || along * along < d2 * cos_half * cos_half))) continue;
+    const bool inside = k[2] == zk[2] && !m.hit_cells.contains(k) && d2 <= free_r * free_r &&
+                        (d2 == 0.0 || (along >= 0.0 && along * along >= d2 * cos_half * cos_half));
+    if (!inside) {
+      m.sonar_voxels[kept++] = k;
+      continue;
+    }
+    const octomap::OcTreeNode* node = m.tree->search(k);
+    if (node == nullptr) continue;  // forgotten
     m.free_cells.insert(k);
+    if (node->getLogOdds() + m.lo_sonar_miss > m.lo_clamp_min) m.sonar_voxels[kept++] = k;
   }
   m.sonar_voxels.resize(kept);
   for (const octomap::OcTreeKey& k : m.hit_cells.keys()) {
@@ -326,7 +334,9 @@ void OctomapWorld::finish_frame(double now, Vec2 robot_map) {
   }
   // 4. The rolling bounds for the rest (free voxels, voxels above the band): the strips the
   // bounds left since the last frame, so the cost follows the motion, not the tree's size.
-  if (m.rolled && !(robot_map.x == m.last_centre.x && robot_map.y == m.last_centre.y)) {
+  // Strips at least a cell wide: rolling on every small motion would walk the tree each cycle.
+  const bool moved = std::fabs(robot_map.x - m.last_centre.x) >= res || std::fabs(robot_map.y - m.last_centre.y) >= res;
+  if (m.rolled && moved) {
     m.doomed.clear();
     const Vec2 c0 = m.last_centre;
     const auto strip = [&](double x0, double y0, double x1, double y1) {
@@ -350,8 +360,8 @@ void OctomapWorld::finish_frame(double now, Vec2 robot_map) {
     m.doomed.erase(std::unique(m.doomed.begin(), m.doomed.end()), m.doomed.end());  // the strips overlap at corners
     for (const auto& [key, depth] : m.doomed) erase_leaf(*m.tree, key, depth);
   }
+  if (!m.rolled || moved) m.last_centre = robot_map;
   m.rolled = true;
-  m.last_centre = robot_map;
 }
 
 const std::vector<ColumnEvent>& OctomapWorld::events() const noexcept { return impl_->events; }
