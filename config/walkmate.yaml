@@ -92,7 +92,8 @@ clearance:
   # Only a hit the lasers saw in place this long is remembered where no laser looks: what stood
   # still, not a passer-by's legs. (s, in [0, 600])
   unseen_min_seen_s: 0.5
-  # Laser beams erase the live hits they pass through.
+  # hits: laser beams erase the live hits they pass through (octomap: beams always carve free
+  # space).
   clear_along_beams: true
   # Sonar echoes mark their arc (60 deg cone) at the range.
   use_sonars: true

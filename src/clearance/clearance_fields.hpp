@@ -56,7 +56,8 @@ void fields(V& v, LocalClearanceConfig& c) {
            "not a passer-by's legs.");
   v.rule(c.unseen_hit_lifetime_s >= c.hit_lifetime_s, "unseen_hit_lifetime_s", c.unseen_hit_lifetime_s,
          "must be >= hit_lifetime_s");
-  v.flag("clear_along_beams", c.clear_along_beams, "Laser beams erase the live hits they pass through.");
+  v.flag("clear_along_beams", c.clear_along_beams,
+         "hits: laser beams erase the live hits they pass through (octomap: beams always carve free space).");
   v.flag("use_sonars", c.use_sonars, "Sonar echoes mark their arc (60 deg cone) at the range.");
   v.flag("use_bumpers", c.use_bumpers, "A pressed bumper marks a hit just outside the shell at the bumper.");
   v.flag("use_infrared", c.use_infrared,

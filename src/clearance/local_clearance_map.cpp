@@ -277,8 +277,8 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
   gy0_ = floor_cell((map_T_base.y - anchor_.y) / res_) - n_ / 2;
   origin_ = anchor_ + Vec2{static_cast<double>(gx0_) * res_, static_cast<double>(gy0_) * res_};
 
-  insert_readings(map_T_base, frame, status);
-  if (world_) follow_world(now, map_T_base);
+  // The world model's frame only when a reading went in: its decay and rolling go at the sensors' pace.
+  if (insert_readings(map_T_base, frame, status) && world_) follow_world(now, map_T_base);
 
   // The window's obstacles: prior cells plus undecayed live hits. Ring-buffer slots advance
   // with the cell (no modulo per cell); an aligned prior is indexed directly. The unmapped
@@ -324,8 +324,10 @@ Status LocalClearanceMap::update(double now, const Pose2& map_T_base, const Sens
 }
 
 // The frame's new readings: into the ring (hits) or into the OctoMap (octomap). Each source is
-// validated here either way; an invalid one is skipped and reported in status.
-void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFrame& frame, Status& status) noexcept {
+// validated here either way; an invalid one is skipped and reported in status. True when a
+// reading was new.
+bool LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFrame& frame, Status& status) noexcept {
+  bool inserted = false;
   if (world_) world_->begin_frame();
   const std::size_t lasers = std::min(layout_.lasers.size(), static_cast<std::size_t>(kMaxLasers));
   for (std::size_t i = 0; i < lasers; ++i) {
@@ -349,6 +351,7 @@ void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFra
       continue;
     }
     last_laser_stamp_[i] = in.stamp;
+    inserted = true;
     const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
     const Vec2 o = map_T_sensor.position();
     for (int b = 0; b < spec.beam_count; ++b) {
@@ -378,6 +381,7 @@ void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFra
         continue;
       }
       last_sonar_stamp_[i] = in.stamp;
+      inserted = true;
       const Pose2 map_T_sensor = map_T_base * spec.base_T_sensor;
       if (r < spec.range_min_m) continue;  // inside the blind zone: says nothing
       if (world_) {
@@ -397,6 +401,7 @@ void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFra
   if (frame.contacts.received() && std::isfinite(frame.contacts.stamp) && frame.contacts.stamp > last_contact_stamp_) {
     last_contact_stamp_ = frame.contacts.stamp;
     if (world_ && config_.use_infrared) {
+      inserted = true;
       const std::size_t spots = std::min(layout_.infrared.size(), static_cast<std::size_t>(kMaxInfrared));
       for (std::size_t i = 0; i < spots; ++i) {
         world_->infrared(map_T_base * layout_.infrared[i].base_T_sensor, layout_.infrared[i], frame.contacts.value.infrared[i],
@@ -406,6 +411,7 @@ void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFra
     const std::size_t bumpers = config_.use_bumpers ? std::min(layout_.bumpers.size(), static_cast<std::size_t>(kMaxBumpers)) : 0;
     for (std::size_t i = 0; i < bumpers; ++i) {
       if (!frame.contacts.value.bumpers[i]) continue;
+      inserted = true;
       // Something touches the shell there: a hit one cell outside the bumper, along its facing.
       const Pose2 map_T_bumper = map_T_base * layout_.bumpers[i].base_T_sensor;
       if (world_) {
@@ -415,6 +421,7 @@ void LocalClearanceMap::insert_readings(const Pose2& map_T_base, const SensorFra
       }
     }
   }
+  return inserted;
 }
 
 // The ring follows the OctoMap: a column hit on an occupied voxel is a (renewed) hit, a column

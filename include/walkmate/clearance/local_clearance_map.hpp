@@ -43,7 +43,7 @@ struct LocalClearanceConfig {
   /// ... for a hit the lasers saw in place for at least this long (s), default 0.5: what stood
   /// still is remembered, a passer-by's legs that swept through a cell are not.
   double unseen_min_seen_s = 0.5;
-  bool clear_along_beams = true; ///< laser beams erase live hits they pass through, default true
+  bool clear_along_beams = true; ///< hits: laser beams erase live hits they pass through, default true (octomap: beams always carve, the model is ray casting)
   bool use_sonars = true;        ///< sonar echoes mark their arc (60 deg cone) at the range, default true
   bool use_bumpers = true;       ///< a pressed bumper marks a hit just outside the shell at the bumper, default true
   /// octomap only: the infrared spots go into the OctoMap, default false. A firing spot does not
@@ -154,7 +154,7 @@ class LocalClearanceMap {
  private:
   void mark_hit(Vec2 map_point, double stamp, bool laser) noexcept;
   void mark_hit_cell(std::int64_t gx, std::int64_t gy, double stamp, bool laser) noexcept;
-  void insert_readings(const Pose2& map_T_base, const SensorFrame& frame, Status& status) noexcept;
+  bool insert_readings(const Pose2& map_T_base, const SensorFrame& frame, Status& status) noexcept;
   void follow_world(double now, const Pose2& map_T_base) noexcept;
   bool prior_obstacle_cell(std::int64_t gx, std::int64_t gy) const noexcept;
   // The slot holds a laser hit of global cell (gx, gy) at most max_age_s old (now_ set).
