@@ -167,5 +167,28 @@ TEST(WorldModel, NonFiniteReadingsAreRejectedWithAStatus) {
   EXPECT_GE(w.map.world_model()->probability({2.5, 0.0}, 0.034), 0.0);  // seen: free, not unknown
 }
 
+// A firing infrared spot does not say where on its axis the obstacle is: only with
+// use_infrared does its axis go into the OctoMap, up to a cell off the shell.
+TEST(WorldModel, InfraredGoesInOnlyWhenAsked) {
+  const OccupancyGrid world = open_floor();
+  for (const bool use : {false, true}) {
+    LocalClearanceConfig c = octomap_config();
+    c.use_infrared = use;
+    Window w(c);
+    const Pose2 pose{0.0, 0.0, 0.0};
+    for (int k = 0; k < 10; ++k) {
+      w.now += 0.02;
+      SensorFrame f;
+      ContactSensors spots;
+      spots.infrared[0] = true;
+      f.contacts = stamped(w.now, spots);
+      EXPECT_EQ(w.map.update(w.now, pose, f), Status::ok);
+    }
+    const Pose2 spot = pose * w.layout.infrared[0].base_T_sensor;
+    const Vec2 near_shell = spot.position() + spot.rotate_vector({0.1, 0.0});
+    EXPECT_EQ(w.map.is_obstacle_at(near_shell), use) << "use_infrared " << use;
+  }
+}
+
 }  // namespace
 }  // namespace walkmate
