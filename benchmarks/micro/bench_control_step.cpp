@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <ctime>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "walkmate/bench/runner.hpp"
@@ -45,8 +47,11 @@ struct Recording {
   std::vector<StepInput> inputs;
 };
 
+// One recording per scenario file (the same inputs replayed into either controller).
 const Recording& recording(const char* file) {
-  static Recording r = [file] {
+  static std::map<std::string, Recording> recordings;
+  if (auto found = recordings.find(file); found != recordings.end()) return found->second;
+  return recordings[file] = [file] {
     Recording rec;
     rec.scenario = load_scenario(std::string(WALKMATE_MAPS_DIR) + "/scenarios/" + file);
     rec.grid = std::make_shared<OccupancyGrid>(load_map_server(rec.scenario.map_path));
@@ -58,9 +63,9 @@ const Recording& recording(const char* file) {
     rec.inputs = std::move(recorder.inputs);
     return rec;
   }();
-  return r;
 }
 
+// controller: a registry name (blend, blend_slsqp, blend_octomap).
 void BM_ControlStep(benchmark::State& state, const char* file, const char* controller_name) {
   const Recording& rec = recording(file);
   const SensorLayout layout = pepper_sensor_layout();
@@ -100,8 +105,12 @@ void BM_ControlStep(benchmark::State& state, const char* file, const char* contr
 
 }  // namespace
 
-// blend: the configured default (the exact blend); blend_slsqp: with the rotation-aware rule.
+// blend: the configured default (the exact blend, world_model hits); blend_slsqp: with the
+// rotation-aware rule; blend_octomap: the window following the OctoMap world model.
 BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor, "care_home_corridor_straight.yaml", "blend")->Iterations(20000);
 BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor_slsqp, "care_home_corridor_straight.yaml", "blend_slsqp")
     ->Iterations(20000);
 BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair, "care_home_chair.yaml", "blend")->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_corridor_octomap, "care_home_corridor_straight.yaml", "blend_octomap")
+    ->Iterations(20000);
+BENCHMARK_CAPTURE(BM_ControlStep, care_home_chair_octomap, "care_home_chair.yaml", "blend_octomap")->Iterations(20000);

@@ -106,6 +106,13 @@ const std::vector<Entry>& registry() {
          config.inline_planning = false;
          return shared_controller(s, config);
        }},
+      {"blend_octomap",
+       // The blend row with the window following the OctoMap world model (local_clearance.world_model).
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.clearance.world_model = WorldModel::octomap;
+         return shared_controller(s, config);
+       }},
       {"non_assisted",
        [](const ControllerSetup& s) {
          auto c = std::make_unique<NonAssistedController>();

@@ -37,6 +37,9 @@ void fields(V& v, FootprintConfig& c) {
 inline constexpr schema::Option<ClearanceSolver> kClearanceSolverNames[] = {
     {"fcl", ClearanceSolver::fcl}, {"fcl_epa", ClearanceSolver::fcl_epa}, {"analytic", ClearanceSolver::analytic}};
 
+inline constexpr schema::Option<WorldModel> kWorldModelNames[] = {{"hits", WorldModel::hits},
+                                                                   {"octomap", WorldModel::octomap}};
+
 template <class V>
 void fields(V& v, LocalClearanceConfig& c) {
   using schema::above;
@@ -53,9 +56,14 @@ void fields(V& v, LocalClearanceConfig& c) {
            "not a passer-by's legs.");
   v.rule(c.unseen_hit_lifetime_s >= c.hit_lifetime_s, "unseen_hit_lifetime_s", c.unseen_hit_lifetime_s,
          "must be >= hit_lifetime_s");
-  v.flag("clear_along_beams", c.clear_along_beams, "Laser beams erase the live hits they pass through.");
+  v.flag("clear_along_beams", c.clear_along_beams,
+         "hits: laser beams erase the live hits they pass through (octomap: beams always carve free space).");
   v.flag("use_sonars", c.use_sonars, "Sonar echoes mark their arc (60 deg cone) at the range.");
   v.flag("use_bumpers", c.use_bumpers, "A pressed bumper marks a hit just outside the shell at the bumper.");
+  v.flag("use_infrared", c.use_infrared,
+         "octomap only: the infrared spots go into the OctoMap (a firing spot marks its whole axis, a silent one "
+         "carves it free). Off by default: a firing spot does not say where on its axis the obstacle is, so the "
+         "window would hold one at the shell beside everything the base passes within the spot's range.");
   v.flag("unknown_is_obstacle", c.unknown_is_obstacle, "Unknown prior cells (and outside the prior) block.");
   v.number("field_max_distance_m", c.field_max_distance_m, above(0.0, 40.0), "m", "Distance field saturation.");
   v.number("query_range_m", c.query_range_m, above(0.0, 20.0), "m",
@@ -76,6 +84,25 @@ void fields(V& v, LocalClearanceConfig& c) {
            "way is clear.");
   v.rule(c.unmapped_recent_s <= c.hit_lifetime_s, "unmapped_recent_s", c.unmapped_recent_s,
          "must be <= hit_lifetime_s");
+  v.choice("world_model", c.world_model, kWorldModelNames,
+           "Where the window's live hits come from. hits: the window's own ring of raw hits, a beam erases what it "
+           "passes through (default); octomap: an OctoMap of every laser, sonar, infrared and bumper reading "
+           "(ray-cast clearing, log-odds per sensor, the footprint's height band), the window following the "
+           "columns OctoMap's change detection reports.");
+  const auto probability = in(0.01, 0.99);
+  v.number("octomap_laser_hit", c.octomap_laser_hit, probability, "", "octomap: P(occupied) where a laser beam ends.");
+  v.number("octomap_laser_miss", c.octomap_laser_miss, probability, "", "octomap: P(occupied) where a laser beam passes.");
+  v.number("octomap_sonar_hit", c.octomap_sonar_hit, probability, "", "octomap: P(occupied) on a sonar echo's arc.");
+  v.number("octomap_sonar_miss", c.octomap_sonar_miss, probability, "", "octomap: P(occupied) inside a sonar's cone short of the echo.");
+  v.number("octomap_infrared_hit", c.octomap_infrared_hit, probability, "", "octomap: P(occupied) along a firing infrared spot's axis.");
+  v.number("octomap_clamp_min", c.octomap_clamp_min, probability, "", "octomap: the lowest P(occupied) a cell keeps.");
+  v.number("octomap_clamp_max", c.octomap_clamp_max, probability, "", "octomap: the highest P(occupied) a cell keeps.");
+  v.rule(c.octomap_clamp_min < 0.5 && c.octomap_clamp_max > 0.5, "octomap_clamp_max", c.octomap_clamp_max,
+         "the clamps must straddle 0.5 (min < 0.5 < max)");
+  v.rule(c.octomap_laser_hit > 0.5 && c.octomap_sonar_hit > 0.5 && c.octomap_infrared_hit > 0.5, "octomap_laser_hit",
+         c.octomap_laser_hit, "hits must be > 0.5");
+  v.rule(c.octomap_laser_miss < 0.5 && c.octomap_sonar_miss < 0.5, "octomap_laser_miss", c.octomap_laser_miss,
+         "misses must be < 0.5");
 }
 
 }  // namespace walkmate
