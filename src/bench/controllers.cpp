@@ -113,6 +113,15 @@ const std::vector<Entry>& registry() {
          config.clearance.world_model = WorldModel::octomap;
          return shared_controller(s, config);
        }},
+      {"blend_octomap_slsqp",
+       // The design's whole pipeline: the OctoMap world model and the SLSQP blend with the
+       // rotation-aware rule (both options; the defaults did better on the campaigns).
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.clearance.world_model = WorldModel::octomap;
+         config.blend.solver = BlendSolver::slsqp;
+         return shared_controller(s, config);
+       }},
       {"non_assisted",
        [](const ControllerSetup& s) {
          auto c = std::make_unique<NonAssistedController>();
