@@ -104,13 +104,8 @@ void build_problem(const BlendConfig& c, const BlendInput& in, double R, bool wi
     if (has_n) {
       // The study's reduction, reached as fast as the deceleration limit allows: when the
       // person lets go near an obstacle the toward component falls by max_accel dt per cycle
-      // instead of making the problem infeasible. It reduces the person's share of the blend;
-      // the corridor's share keeps its toward component where the lane along the corridor's lead
-      // is clear (BlendInput::corridor_lane_clear), so the mouth of a gap whose nearest points
-      // lie ahead on both sides no longer freezes the base (the clearance rule still bounds it).
-      const double corridor_share =
-          in.corridor_lane_clear ? (1.0 - R) * std::max(0.0, dot(n, uc.linear())) : 0.0;
-      const double reduced = R * std::max(0.0, dot(n, in.intent.linear())) + corridor_share;
+      // instead of making the problem infeasible.
+      const double reduced = R * std::max(0.0, dot(n, in.intent.linear()));
       s.add_plane(n, std::max(reduced, dot(n, vp) - dv), ActiveConstraint::obstacle_direction);
     }
   }

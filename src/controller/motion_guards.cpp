@@ -95,10 +95,10 @@ bool stop_zone_holds(bool holding, const GuardScene& s, const Twist2& proposed) 
 GuardOutcome guard_stop_zone(GuardScene& s, Twist2& proposed) noexcept {
   bool& holding = *s.way_blocked;
   // No pose, no lane. An obstacle that proved static becomes a way round where the corridor
-  // leads round it (way_round.hpp). The way round releases the command, not the hold: should the
-  // corridor stop leading round (a replan back, a dead end), the hold is still there.
-  holding = s.pose_ok && s.wants_motion && stop_zone_holds(holding, s, proposed);
-  if (!holding || way_round_opens(s.clearance, s.config.planner, s.map_T_base, s.u_h, s.u_c, s.corridor_valid)) return {};
+  // leads round it (way_round.hpp).
+  holding = s.pose_ok && s.wants_motion && stop_zone_holds(holding, s, proposed) &&
+            !way_round_opens(s.clearance, s.config.planner, s.map_T_base, s.u_h, s.u_c, s.corridor_valid);
+  if (!holding) return {};
   // The whole command: turning in place swung the lane off the person, and the base then crept
   // round them.
   proposed = Twist2{};

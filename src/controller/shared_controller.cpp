@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "controller/approach_limit.hpp"
-#include "controller/corridor_lane.hpp"
 #include "controller/intent_source.hpp"
 #include "controller/motion_guards.hpp"
 #include "controller/step_status.hpp"
@@ -67,9 +66,8 @@ struct SharedController::Impl {
   KeepOff wall_limit(double d, const Vec2& n_base) const noexcept;
   bool corridor_suggestion(const StepInput& in, const Pose2& map_T_base, const IntentReading& want, Twist2& u_c,
                            Vec2& carrot_map) noexcept;
-  Twist2 blend(const IntentReading& want, const Twist2& u_c, bool corridor_valid, double d, const Vec2& n_base,
-               const SafetyVerdict& verdict, const Pose2& map_T_base, bool pose_ok, StepOutput& out,
-               StatusVotes& votes) noexcept;
+  Twist2 blend(const IntentReading& want, const Twist2& u_c, double d, const Vec2& n_base, const SafetyVerdict& verdict,
+               const Pose2& map_T_base, bool pose_ok, StepOutput& out, StatusVotes& votes) noexcept;
 };
 
 // The footprint's clearance d (m) to the prior map plus the live returns, and the unit direction
@@ -122,9 +120,9 @@ bool SharedController::Impl::corridor_suggestion(const StepInput& in, const Pose
 
 // R_c(d) |u - u_h|^2 + (1 - R_c(d)) |u - u_c|^2 + smoothing, under the hard limits and the
 // clearance constraints (Blender).
-Twist2 SharedController::Impl::blend(const IntentReading& want, const Twist2& u_c, bool corridor_valid, double d,
-                                     const Vec2& n_base, const SafetyVerdict& verdict, const Pose2& map_T_base, bool pose_ok,
-                                     StepOutput& out, StatusVotes& votes) noexcept {
+Twist2 SharedController::Impl::blend(const IntentReading& want, const Twist2& u_c, double d, const Vec2& n_base,
+                                     const SafetyVerdict& verdict, const Pose2& map_T_base, bool pose_ok, StepOutput& out,
+                                     StatusVotes& votes) noexcept {
   BlendInput bi;
   bi.intent = want.u_h;
   bi.corridor = u_c;
@@ -135,19 +133,7 @@ Twist2 SharedController::Impl::blend(const IntentReading& want, const Twist2& u_
   bi.obstacle_direction = n_base;
   bi.clearance_gradient = -n_base;  // moving away from the witness point increases d fastest
   bi.speed_factor = verdict.speed_factor;
-  if (pose_ok) {
-    source->keep_off(map_T_base, bi.keep_off_direction, bi.keep_off_speed_mps);
-    // Follow mode's corridor is only a detour round people and clutter: how close it may bring
-    // the base stays the follow law's (approach limit, proxemics), so its share stays reduced.
-    // Both lanes: the corridor's lead and the push itself (a push into what blocks the way keeps
-    // the study's reduction whatever way round the corridor shows; the stop zone handles that).
-    const double pushed = norm(want.u_h.linear());
-    const BlendConfig& bc = parts.blend;
-    bi.corridor_lane_clear =
-        corridor_valid && config.mode != ControlMode::follow &&
-        corridor_lane_clear(clearance, map_T_base, u_c, pushed, bc.horizon_s, bc.stop_distance_m, bc.limits.max_accel) &&
-        corridor_lane_clear(clearance, map_T_base, want.u_h, pushed, bc.horizon_s, bc.stop_distance_m, bc.limits.max_accel);
-  }
+  if (pose_ok) source->keep_off(map_T_base, bi.keep_off_direction, bi.keep_off_speed_mps);
   BlendOutput bo;
   const Status bs = blender.blend(bi, bo);
   details.blend_status = bs;
@@ -269,7 +255,7 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
     proposed = want.u_h;
     d = 1e9;  // the non-assisted loop ignores obstacles by definition
   } else if (moves) {
-    proposed = m.blend(want, u_c, corridor_valid, d, n_base, verdict, map_T_base, pose_ok, out, votes);
+    proposed = m.blend(want, u_c, d, n_base, verdict, map_T_base, pose_ok, out, votes);
   }
 
   // 6. The guards on the blend's command, in order (motion_guards.hpp).

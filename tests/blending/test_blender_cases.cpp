@@ -90,35 +90,6 @@ TEST_P(BlendCase, ObstacleDirectionCapsEvenTheCorridor) {
   EXPECT_EQ(out.active_constraint, ActiveConstraint::obstacle_direction);
 }
 
-TEST_P(BlendCase, ObstacleDirectionKeepsTheCorridorsShareWhenItsLaneIsClear) {
-  // The mouth of a gap: d = 0.5 m (R = 0.0474), the nearest point 25 deg to the right ahead.
-  // Person and corridor both lead straight ahead. Without a clear lane n . v <= R n . u_h, which
-  // holds the base at its mouth; with the corridor's lane clear the corridor's share of the
-  // toward component is kept and the base speeds up at the acceleration limit.
-  const double R = 1.0 / (1.0 + std::exp(3.0));
-  const Vec2 n{std::cos(-25.0 * kPi / 180.0), std::sin(-25.0 * kPi / 180.0)};
-  BlendInput in = free_input({0.25, 0.0, 0.0}, {0.012, 0.0, 0.0});
-  in.corridor = {0.25, 0.0, 0.0};
-  in.corridor_valid = true;
-  in.clearance_m = 0.5;
-  in.obstacle_direction = n;
-  const auto held = run({}, in);
-  EXPECT_LE(dot(n, held.command.linear()), R * dot(n, in.intent.linear()) + 1e-7);
-  EXPECT_EQ(held.active_constraint, ActiveConstraint::obstacle_direction);
-  in.corridor_lane_clear = true;
-  const auto passes = run({}, in);
-  EXPECT_GT(dot(n, passes.command.linear()), R * dot(n, in.intent.linear()) + 1e-3);
-  EXPECT_LE(dot(n, passes.command.linear()),
-            R * dot(n, in.intent.linear()) + (1.0 - R) * dot(n, in.corridor.linear()) + 1e-7);
-  EXPECT_NEAR(norm(passes.command.linear() - in.previous.linear()), 0.006, 1e-7);
-  EXPECT_GT(passes.command.vx, held.command.vx + 1e-3);
-  EXPECT_EQ(passes.active_constraint, ActiveConstraint::acceleration);
-  // The person's own share toward it stays reduced: without a corridor lead nothing is kept.
-  in.corridor = {};
-  const auto alone = run({}, in);
-  EXPECT_LE(dot(n, alone.command.linear()), R * dot(n, in.intent.linear()) + 1e-7);
-}
-
 TEST_P(BlendCase, ObstacleDirectionLeavesOtherDirectionsFree) {
   // Obstacle to the left: the forward push is not reduced, only the lateral part toward it.
   BlendInput in = free_input({0.2, 0.1, 0.0}, {0.2, 0.1, 0.0});

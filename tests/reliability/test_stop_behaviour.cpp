@@ -227,9 +227,8 @@ TEST(StopBehaviour, TrolleyLeftInTheWayStopsThenLeadsRound) {
 
 // ... and where there is no way round the stop stays, saying so: something that fills the
 // corridor from wall to wall comes out of the side opening and stays. From the standstill to the
-// end of the walk (more than 40 s past kStaticObstacleS) the base never moves toward it, holds
-// way_blocked, and touches nothing. (A side step into the opening it came from is not toward it:
-// where the base ends its stop decides whether the planner offers one.)
+// end of the walk (more than 40 s past kStaticObstacleS) the base stands, way_blocked, and
+// touches nothing.
 TEST(StopBehaviour, CorridorBlockedStaysStoppedAsWayBlocked) {
   const ProbedRun r = run_probed(suite_scenario("stop_corridor_blocked"), "blend", real_time_start);
   const double t_arrived = r.scenario.obstacles.front().waypoints.back().t;
@@ -237,21 +236,18 @@ TEST(StopBehaviour, CorridorBlockedStaysStoppedAsWayBlocked) {
   std::size_t still = 0;
   while (still < st.size() && (st[still].t < t_arrived - 2.0 || planar_speed(st[still].command) > kStill_mps)) ++still;
   ASSERT_LT(still, st.size()) << "the robot never stopped";
-  const ObstacleSpec& blocker = r.scenario.obstacles.front();
   int blocked = 0, moving = 0;
   for (std::size_t j = still; j < st.size(); ++j) {
     blocked += st[j].status == Status::way_blocked ? 1 : 0;
-    const Vec2 toward = normalized(moving_position(blocker, st[j].t) - st[j].pose.position());
-    moving += dot(st[j].pose.rotate_vector(st[j].command.linear()), toward) > kStill_mps ? 1 : 0;
+    moving += planar_speed(st[j].command) > kStill_mps ? 1 : 0;
   }
   const double cycles = static_cast<double>(st.size() - still);
   std::cout << "stop_corridor_blocked: standstill t = " << st[still].t << " s; until the end (" << st.back().t
-            << " s): way_blocked " << 100.0 * blocked / cycles << " %, moving toward it " << 100.0 * moving / cycles
+            << " s): way_blocked " << 100.0 * blocked / cycles << " %, moving " << 100.0 * moving / cycles
             << " %; min clearance " << r.metrics.min_clearance_m << " m; collisions " << r.log.collisions << "\n";
   EXPECT_GT(st.back().t - st[still].t, 40.0 + 10.0) << "the walk must last well past the static time";
   EXPECT_GE(blocked, 0.95 * cycles) << "no way round: the hold stays and says why";
   EXPECT_EQ(moving, 0) << "no creeping toward what blocks the corridor";
-  EXPECT_LT(planar_speed(st.back().command), kStill_mps) << "and at the end it stands";
   EXPECT_EQ(st.back().status, Status::way_blocked);
   EXPECT_EQ(r.log.collisions, 0);
 }

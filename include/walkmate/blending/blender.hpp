@@ -5,11 +5,9 @@
 // Hard constraints (all in the base frame, v = (vx, vy)):
 //   speed        |v| <= max_speed * speed_factor,  |omega| <= max_omega * speed_factor
 //   acceleration |v - v_prev| <= max_accel dt (or per axis), |omega - omega_prev| <= max_alpha dt
-//   obstacle     n . v <= max(R_c(d) * max(0, n . v_h) + c, n . v_prev - max_accel dt)  (the
+//   obstacle     n . v <= max(R_c(d) * max(0, n . v_h), n . v_prev - max_accel dt)  (the
 //                study's directional reduction: never toward the obstacle more than the person
-//                asks, R_c(d) times less, reached as fast as the deceleration limit allows; c is
-//                the corridor's share (1 - R_c(d)) * max(0, n . u_c) when its lane is clear
-//                (corridor_lane_clear), else 0)
+//                asks, R_c(d) times less, reached as fast as the deceleration limit allows)
 //   clearance    d + T (g . v) >= d_stop  (linearised with the clearance gradient g); when
 //                d < d_stop already: n . v <= 0 (no motion toward the obstacle at all)
 //   pose         (solver slsqp, with a footprint) the footprint at its predicted pose after T,
@@ -58,9 +56,6 @@ struct BlendInput {
   Vec2 obstacle_direction;    ///< n: unit vector toward the nearest obstacle; (0,0) if unknown
   Vec2 clearance_gradient;    ///< g: d(d)/d(position), base frame (away from the obstacle);
                               ///< (0,0) means "use -n"
-  /// The footprint's lane along u_c is clear for its stopping zone: the corridor's share of the
-  /// motion toward the nearest obstacle is then not reduced (the person's share always is).
-  bool corridor_lane_clear = false;
   double speed_factor = 1.0;  ///< guard factor in [0, 1] (thermal guard), scales the speed limits
   /// Follow mode's proxemic rule as a hard constraint: the command's component along this unit
   /// vector (base frame, toward the followed person) is at most keep_off_speed_mps. (0,0): none.
