@@ -12,6 +12,7 @@
 
 #include "perception/key_dedup.hpp"
 #include "perception/octree_erase.hpp"
+#include "perception/octree_leaf_finder.hpp"
 #include "perception/octomap_file_check.hpp"
 #include "walkmate/core/error.hpp"
 
@@ -19,6 +20,7 @@ namespace walkmate {
 
 using perception_detail::erase_leaf;
 using perception_detail::KeyDedup;
+using perception_detail::OctreeLeafFinder;
 
 const char* to_string(RejectReason r) noexcept {
   switch (r) {
@@ -114,39 +116,11 @@ struct LiveMap::Impl {
     octomap::OcTreeKey k;
     if (live->coordToKeyChecked(p, k)) hit_cells.insert(k);
   }
-  // One cell's update. OcTree::updateNode() walks the tree twice (a search for its early abort,
-  // then the update); a cell that already exists at full depth is found once and updated in
-  // place here, which is most cells in steady state. Missing or pruned cells take the normal
-  // path, which creates or expands nodes. Inner nodes are left stale (lazy) until maintain().
-  // Successive cells of a scan are neighbours, so the walk also remembers the node 4 levels
-  // above the leaves (a 16^3-cell block) and starts there when the next key is in the same
-  // block. Valid within one commit: lazy updates create or expand nodes but never delete any.
-  static constexpr unsigned kCacheLevels = 4;
-  octomap::OcTreeNode* block = nullptr;
-  octomap::OcTreeKey block_key;
+  // One cell's update (octree_leaf_finder.hpp); missing or pruned cells take the normal path,
+  // which creates or expands nodes. Inner nodes are left stale (lazy) until maintain().
+  OctreeLeafFinder leaves;
   void update(const octomap::OcTreeKey& k, float lo) {
-    const unsigned depth = live->getTreeDepth(), block_depth = depth - kCacheLevels;
-    const octomap::OcTreeKey bk(static_cast<octomap::key_type>(k[0] >> kCacheLevels),
-                                static_cast<octomap::key_type>(k[1] >> kCacheLevels),
-                                static_cast<octomap::key_type>(k[2] >> kCacheLevels));
-    octomap::OcTreeNode* node = live->getRoot();
-    unsigned d = 0;
-    if (block && bk == block_key) {
-      node = block;
-      d = block_depth;
-    }
-    for (; node && d < depth; ++d) {
-      const unsigned pos = octomap::computeChildIdx(k, static_cast<int>(depth - 1 - d));
-      if (!live->nodeChildExists(node, pos)) {
-        node = nullptr;
-        break;
-      }
-      node = live->getNodeChild(node, pos);
-      if (d + 1 == block_depth) {
-        block = node;
-        block_key = bk;
-      }
-    }
+    octomap::OcTreeNode* node = leaves.find(*live, k);
     if (node) {
       // OctoMap's updateNodeLogOdds(), inlined: add, then clamp.
       node->setLogOdds(std::min(lo_clamp_max, std::max(lo_clamp_min, node->getLogOdds() + lo)));
@@ -156,7 +130,7 @@ struct LiveMap::Impl {
   }
   // Applies the scan: hits once each, free cells once each unless also hit in this scan.
   void commit(float lo_free_update, float lo_hit_update) {
-    block = nullptr;
+    leaves.forget();
     for (const octomap::OcTreeKey& k : hit_cells.keys()) update(k, lo_hit_update);
     for (const octomap::OcTreeKey& k : free_cells.keys()) {
       if (!hit_cells.contains(k)) update(k, lo_free_update);

@@ -8,6 +8,7 @@
 
 #include "perception/key_dedup.hpp"
 #include "perception/octree_erase.hpp"
+#include "perception/octree_leaf_finder.hpp"
 
 namespace walkmate::perception_detail {
 
@@ -55,36 +56,11 @@ struct OctomapWorld::Impl {
   int layer_of(const octomap::OcTreeKey& k) const { return static_cast<int>(k[2]) - band_lo_key; }
 
   // One voxel's update. A voxel that exists at full depth and keeps its state is updated in
-  // place (one walk instead of updateNode()'s two); a new voxel, or one whose state flips, goes
-  // through updateNode(), so OctoMap's change detection records exactly the voxels whose state
-  // changed, as it does for its own insertions. The walk remembers the node 4 levels above the
-  // leaves (a 16^3-voxel block): successive voxels of a reading are neighbours.
-  static constexpr unsigned kCacheLevels = 4;
-  octomap::OcTreeNode* block = nullptr;
-  octomap::OcTreeKey block_key;
+  // place; a new voxel, or one whose state flips, goes through updateNode(), so OctoMap's change
+  // detection records exactly the voxels whose state changed, as it does for its own insertions.
+  OctreeLeafFinder leaves;
   void update(const octomap::OcTreeKey& k, float lo) {
-    const unsigned depth = tree->getTreeDepth(), block_depth = depth - kCacheLevels;
-    const octomap::OcTreeKey bk(static_cast<octomap::key_type>(k[0] >> kCacheLevels),
-                                static_cast<octomap::key_type>(k[1] >> kCacheLevels),
-                                static_cast<octomap::key_type>(k[2] >> kCacheLevels));
-    octomap::OcTreeNode* node = tree->getRoot();
-    unsigned d = 0;
-    if (block && bk == block_key) {
-      node = block;
-      d = block_depth;
-    }
-    for (; node && d < depth; ++d) {
-      const unsigned pos = octomap::computeChildIdx(k, static_cast<int>(depth - 1 - d));
-      if (!tree->nodeChildExists(node, pos)) {
-        node = nullptr;
-        break;
-      }
-      node = tree->getNodeChild(node, pos);
-      if (d + 1 == block_depth) {
-        block = node;
-        block_key = bk;
-      }
-    }
+    octomap::OcTreeNode* node = leaves.find(*tree, k);
     if (node) {
       const float before = node->getLogOdds();
       const float after = std::min(lo_clamp_max, std::max(lo_clamp_min, before + lo));
@@ -109,7 +85,7 @@ struct OctomapWorld::Impl {
   }
   // Applies one reading: hits once each, free cells once each unless also hit by it.
   void commit(float lo_free, float lo_hit, double stamp, bool laser) {
-    block = nullptr;
+    leaves.forget();
     for (const octomap::OcTreeKey& k : hit_cells.keys()) {
       update(k, lo_hit);
       frame_hits.push_back(Hit{k, stamp, laser});
