@@ -22,6 +22,10 @@ std::unique_ptr<Controller> slsqp_one_evaluation(const bench::ControllerSetup& s
   c.layout = s.layout;
   c.blend.solver = BlendSolver::slsqp;
   c.blend.max_evaluations = 1;
+  // Planned inline and seeded, as the benchmark's blend row: whether the rotation-aware rule
+  // binds (and SLSQP is asked) depends on the path, which must not depend on the machine's load.
+  c.inline_planning = true;
+  c.planning.seed = static_cast<unsigned long>(s.scenario.seed) + 1;
   auto controller = std::make_unique<SharedController>();
   controller->configure(c, std::make_shared<const OccupancyGrid>(s.prior_map));
   return controller;
@@ -31,11 +35,9 @@ std::unique_ptr<Controller> slsqp_one_evaluation(const bench::ControllerSetup& s
 // With SLSQP limited to one evaluation the projection fallback drives toward the chair: no
 // contact, every limit kept. (It used to touch the chair's corner in some runs: the sparse
 // lasers, 15 beams per 60 deg and blind from 30 to 70 deg, under-sample it and the fallback
-// guards only the nearest point. Since the stop zone ahead of the base, repeated runs keep
-// 0.15-0.49 m; with one evaluation the base does not get past the chair in 100 s, safely.)
+// guards only the nearest point; since the stop zone ahead of the base, runs keep 0.1 m or more.)
 TEST(SolverLimit, OneEvaluationFallsBackSafelyPastTheChair) {
-  const auto real_time_start = [](ProbeController& p) { p.pace_until_planner_ready(0.02, 20.0); };
-  const ProbedRun r = run_probed(suite_scenario("care_home_chair"), "", real_time_start, slsqp_one_evaluation);
+  const ProbedRun r = run_probed(suite_scenario("care_home_chair"), "", {}, slsqp_one_evaluation);
   int blended = 0, projected = 0, safe_stops = 0, over_budget = 0;
   for (const ProbeRecord& p : r.probe->records()) {
     if (p.solver_evaluations > 0) ++blended;
