@@ -24,9 +24,9 @@ IntentReading PushSource::read(const StepInput& in, const Pose2& /*map_T_base*/,
   return r;
 }
 
-bool PushSource::suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
-                            Twist2& u_c) const noexcept {
-  u_c = suggest(corridor, map_T_base, reading.pace_mps);
+bool PushSource::suggestion(const Corridor& corridor, const CorridorProjection* pr, const Pose2& map_T_base,
+                            const IntentReading& reading, Twist2& u_c) const noexcept {
+  u_c = pr != nullptr ? suggest(corridor, *pr, map_T_base, reading.pace_mps) : Twist2{};
   return leads_along(u_c, reading.u_h);
 }
 
@@ -83,16 +83,15 @@ IntentReading FollowSource::read(const StepInput& in, const Pose2& map_T_base, b
 // side laser). Otherwise the corridor's carrot, a point on the straight line to where the place
 // was, would only lag the moving place. The detour keeps the law's distance to the person (only
 // a component toward them is removed, so going round them stays).
-bool FollowSource::suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
-                              Twist2& u_c) const noexcept {
+bool FollowSource::suggestion(const Corridor& corridor, const CorridorProjection* pr, const Pose2& map_T_base,
+                              const IntentReading& reading, Twist2& u_c) const noexcept {
   constexpr double kDetourM = 0.15;
   const Twist2& u_h = reading.u_h;
   const double pace = follower_.law().diagnostics().pace_mps;
   Twist2 along = u_h;
-  CorridorProjection pr;
-  if (pace > 1e-6 && project(corridor, map_T_base.position(), pr) &&
-      corridor.length - pr.s > norm(corridor.goal.position() - map_T_base.position()) + kDetourM) {
-    const Vec2 to_carrot = rotate(carrot(corridor, pr).position() - map_T_base.position(), -map_T_base.yaw);
+  if (pace > 1e-6 && pr != nullptr &&
+      corridor.length - pr->s > norm(corridor.goal.position() - map_T_base.position()) + kDetourM) {
+    const Vec2 to_carrot = rotate(carrot(corridor, *pr).position() - map_T_base.position(), -map_T_base.yaw);
     if (norm(to_carrot) > 1e-6) {
       const Vec2 dir = normalized(to_carrot);
       along = Twist2{dir.x * pace, dir.y * pace, u_h.omega};

@@ -35,10 +35,11 @@ class IntentSource {
   /// Reads this cycle's input. last_command: what the base was sent last cycle (base frame).
   virtual IntentReading read(const StepInput& in, const Pose2& map_T_base, bool pose_ok,
                              const Twist2& last_command) noexcept = 0;
-  /// What the newest corridor suggests for this reading (base frame) in u_c; false when the
-  /// corridor does not lead this reading (the step then suggests the push's safe part).
-  virtual bool suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
-                          Twist2& u_c) const noexcept = 0;
+  /// What the newest corridor suggests for this reading (base frame) in u_c, given the base's
+  /// projection onto it (nullptr: the base does not project, e.g. a non-finite pose); false when
+  /// the corridor does not lead this reading (the step then suggests the push's safe part).
+  virtual bool suggestion(const Corridor& corridor, const CorridorProjection* pr, const Pose2& map_T_base,
+                          const IntentReading& reading, Twist2& u_c) const noexcept = 0;
   /// A hard half-plane for the blend (base frame): motion along `toward` at most `allowed` m/s.
   virtual bool keep_off(const Pose2& /*map_T_base*/, Vec2& /*toward*/, double& /*allowed*/) const noexcept { return false; }
 };
@@ -50,8 +51,8 @@ class PushSource final : public IntentSource {
   PushSource(intent::IntentEstimator& estimator, intent::IntentOutput& record) : estimator_(estimator), record_(record) {}
   void set_mode(ControlMode mode) noexcept { mode_ = mode; }
   IntentReading read(const StepInput& in, const Pose2& map_T_base, bool pose_ok, const Twist2& last_command) noexcept override;
-  bool suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
-                  Twist2& u_c) const noexcept override;
+  bool suggestion(const Corridor& corridor, const CorridorProjection* pr, const Pose2& map_T_base,
+                  const IntentReading& reading, Twist2& u_c) const noexcept override;
 
  private:
   intent::IntentEstimator& estimator_;
@@ -65,8 +66,8 @@ class FollowSource final : public IntentSource {
   FollowSource(Follower& follower, const FollowerConfig& config) : follower_(follower), config_(config) {}
   void nearest_obstacle(double now, const Pose2& map_T_base, double& d, Vec2& n_base) const noexcept override;
   IntentReading read(const StepInput& in, const Pose2& map_T_base, bool pose_ok, const Twist2& last_command) noexcept override;
-  bool suggestion(const Corridor& corridor, const Pose2& map_T_base, const IntentReading& reading,
-                  Twist2& u_c) const noexcept override;
+  bool suggestion(const Corridor& corridor, const CorridorProjection* pr, const Pose2& map_T_base,
+                  const IntentReading& reading, Twist2& u_c) const noexcept override;
   bool keep_off(const Pose2& map_T_base, Vec2& toward, double& allowed) const noexcept override;
 
  private:

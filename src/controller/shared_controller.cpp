@@ -114,8 +114,9 @@ bool SharedController::Impl::corridor_suggestion(const StepInput& in, const Pose
   details.planner_status = planner.status();
   if (!planner.latest(corridor)) return false;
   CorridorProjection pr;
-  if (project(corridor, map_T_base.position(), pr)) carrot_map = carrot(corridor, pr).position();
-  return source->suggestion(corridor, map_T_base, want, u_c);
+  const bool projects = project(corridor, map_T_base.position(), pr);
+  if (projects) carrot_map = carrot(corridor, pr).position();
+  return source->suggestion(corridor, projects ? &pr : nullptr, map_T_base, want, u_c);
 }
 
 // R_c(d) |u - u_h|^2 + (1 - R_c(d)) |u - u_c|^2 + smoothing, under the hard limits and the

@@ -51,7 +51,12 @@ Pose2 carrot(const Corridor& c, const CorridorProjection& pr) noexcept {
 
 Twist2 suggest(const Corridor& c, const Pose2& map_T_base, double pace) noexcept {
   CorridorProjection pr;
-  if (!is_finite(map_T_base) || !std::isfinite(pace) || !project(c, map_T_base.position(), pr)) return {};
+  if (!is_finite(map_T_base) || !project(c, map_T_base.position(), pr)) return {};
+  return suggest(c, pr, map_T_base, pace);
+}
+
+Twist2 suggest(const Corridor& c, const CorridorProjection& pr, const Pose2& map_T_base, double pace) noexcept {
+  if (c.size == 0 || !is_finite(map_T_base) || !std::isfinite(pace)) return {};
   const double end_s = c.points[c.size - 1].s;
   const Pose2 target = carrot(c, pr);
   const Vec2 to_carrot = target.position() - map_T_base.position();

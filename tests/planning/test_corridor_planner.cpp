@@ -69,6 +69,17 @@ test::LoadedMap closed_in(const test::LoadedMap& m, Vec2 b) {
   return closed;
 }
 
+// The planner configured on g4s_office with a one-point route to b, which a ring closes in;
+// a is a start 8-14 m from it. Not started.
+void route_to_a_closed_in_goal(CorridorPlanner& planner, Vec2& a, Vec2& b) {
+  const auto m = test::load_map("g4s_office");
+  pick_pair(m, a, b);
+  const test::LoadedMap closed = closed_in(m, b);
+  planner.configure(config());
+  planner.set_map(closed.grid, closed.field);
+  planner.set_route({{b.x, b.y, 0.0}});
+}
+
 }  // namespace
 
 TEST(CorridorPlanner, RouteCorridorAndReplanAfterTheCorridorIsBlocked) {
@@ -114,14 +125,9 @@ TEST(CorridorPlanner, RouteCorridorAndReplanAfterTheCorridorIsBlocked) {
 }
 
 TEST(CorridorPlanner, NoValidPathMeansNoCorridor) {
-  const auto m = test::load_map("g4s_office");
   Vec2 a, b;
-  pick_pair(m, a, b);
-  const test::LoadedMap closed = closed_in(m, b);
   CorridorPlanner planner;
-  planner.configure(config());
-  planner.set_map(closed.grid, closed.field);
-  planner.set_route({{b.x, b.y, 0.0}});
+  route_to_a_closed_in_goal(planner, a, b);
   planner.start();
   const PlanRequest req{{a.x, a.y, 0.0}, {}, 0.0};
   ASSERT_TRUE(test::wait_for(planner, req, [&] { return planner.status() == Status::planning_no_path; }));
@@ -134,14 +140,9 @@ TEST(CorridorPlanner, NoValidPathMeansNoCorridor) {
 TEST(CorridorPlanner, AfterAFailureRetriesAQuarterSecondOfStepTimeLater) {
   // The retry waits on the requests' step time, not the wall clock: a simulated run, which
   // runs many times faster than real time, retries at the same simulated moments as the robot.
-  const auto m = test::load_map("g4s_office");
   Vec2 a, b;
-  pick_pair(m, a, b);
-  const test::LoadedMap closed = closed_in(m, b);
   CorridorPlanner planner;
-  planner.configure(config());
-  planner.set_map(closed.grid, closed.field);
-  planner.set_route({{b.x, b.y, 0.0}});
+  route_to_a_closed_in_goal(planner, a, b);
   planner.start_inline();
   const auto plan_at = [&](double stamp) {
     planner.request({{a.x, a.y, 0.0}, {}, stamp});

@@ -64,6 +64,8 @@ Pose2 carrot(const Corridor& c, const CorridorProjection& pr) noexcept;
 /// when planning lags or the goal is final); yaw towards the path heading at the carrot. A zero
 /// twist for an empty corridor or a non-finite input.
 Twist2 suggest(const Corridor& c, const Pose2& map_T_base, double pace) noexcept;
+/// The same from the base's projection pr onto c, when the caller has it already.
+Twist2 suggest(const Corridor& c, const CorridorProjection& pr, const Pose2& map_T_base, double pace) noexcept;
 
 /// Whether a suggestion u_c leads along a push u_h (both base frame): not more than 90 deg off it.
 /// The person leads the direction; a corridor whose carrot lies back against the push (a detour
