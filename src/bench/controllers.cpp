@@ -106,6 +106,14 @@ const std::vector<Entry>& registry() {
          config.inline_planning = false;
          return shared_controller(s, config);
        }},
+      {"blend_late_corridor",
+       // The blend row with a planner that answers every 5 s of step time, as one starved of CPU
+       // does (the threaded row at sixty times real time): the loop must walk on a late corridor.
+       [](const ControllerSetup& s) {
+         SharedControllerConfig config = blend_config(s);
+         config.inline_planning_period_s = 5.0;
+         return shared_controller(s, config);
+       }},
       {"blend_octomap",
        // The blend row with the window following the OctoMap world model (local_clearance.world_model).
        [](const ControllerSetup& s) {

@@ -61,6 +61,17 @@ Status ProbeController::step(const StepInput& in, StepOutput& out) noexcept {
     std::this_thread::sleep_for(std::chrono::duration<double>(pace_dt_s_));
     paced_s_ += pace_dt_s_;
   }
+  if (speed_limit_ > 0.0) {
+    const auto wall = std::chrono::steady_clock::now();
+    if (!started_) {
+      started_ = true;
+      first_now_ = in.now;
+      first_wall_ = wall;
+    }
+    const auto due = first_wall_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>((in.now - first_now_) / speed_limit_));
+    if (due > wall) std::this_thread::sleep_until(due);
+  }
   if (on_step_) on_step_(in.now);
   return s;
 }

@@ -6,6 +6,7 @@
 // temperature status, the planner's status (shared controller), and the heap allocations made
 // inside the wrapped step() during a chosen time window (heap_probe.cpp counts them).
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -55,6 +56,13 @@ class ProbeController final : public Controller {
     pace_dt_s_ = dt;
     pace_max_s_ = max_wait_s;
   }
+  /// At most `times` times real time from the first step on (0: as fast as it goes): each step
+  /// then waits until the wall clock has caught up with step time / times. The planner's worker
+  /// answers in wall-clock time, so a simulation far faster than real time sees its corridors
+  /// seconds of step time late (sixty times real time on a loaded CI machine: a heavy leaner's
+  /// 30-minute session stood under an old corridor; the blend_late_corridor bench row measures
+  /// that case). On the robot the corridor is at most a few cycles old.
+  void limit_speed(double times) noexcept { speed_limit_ = times; }
   /// Simulated time at which the planner first reported something else (-1: never).
   double planner_ready_at() const noexcept { return planner_ready_at_; }
   /// Called after every step (outside the allocation count), e.g. to sample memory.
@@ -73,6 +81,9 @@ class ProbeController final : public Controller {
   std::function<void(double)> on_step_;
   double pace_dt_s_ = 0.0, pace_max_s_ = 0.0, paced_s_ = 0.0;
   double planner_ready_at_ = -1.0;
+  double speed_limit_ = 0.0, first_now_ = 0.0;
+  std::chrono::steady_clock::time_point first_wall_;
+  bool started_ = false;
 };
 
 /// Bytes the process holds on the heap right now (all malloc arenas plus mmapped blocks).

@@ -1,6 +1,7 @@
 // 30-minute sessions of every patient profile on the care home's ground-floor loop
 // (benchmarks/scenarios/session_loop_30min.yaml), run in parallel threads (each session is
-// single-threaded apart from its planner's worker): no collision, no thermal cut-off (the leg
+// single-threaded apart from its planner's worker) at most ten times real time, so that the
+// worker's corridors are at most about a second of step time late: no collision, no thermal cut-off (the leg
 // joints' temperature status stays below 2), memory flat (no heap allocation in the control
 // step during minutes 5-30; the process heap at minute 30 within a small margin of minute 5).
 // The step's wall-clock p50/p99 in the first and last 5 minutes are printed for reading.
@@ -23,6 +24,9 @@ namespace {
 
 constexpr double kWarmup_s = 300.0;   // minutes 0-5: caches, maps and histories fill up
 constexpr double kWindow_s = 300.0;   // the 5-minute windows compared for latency drift
+// The planner thread answers in wall-clock time: at sixty times real time (a loaded CI machine)
+// its corridors came seconds of step time late and the heavy leaner stood under an old one.
+constexpr double kTimesRealTime = 10.0;
 
 // All sessions meet here at minute 5 and at the end, so the process heap is sampled with every
 // session at the same point (one sample for the whole process). A session that never arrives
@@ -94,6 +98,7 @@ TEST(LongSessions, ThirtyMinutesOfEveryProfile) {
       if (profiles[i] == UserProfile::crutch) s.mode = ControlMode::follow;               // no contact: follow mode
       const auto prepare = [&](ProbeController& p) {
         p.pace_until_planner_ready(0.02, 20.0);
+        p.limit_speed(kTimesRealTime);
         p.count_allocations(kWarmup_s, base.duration + 1.0);
         bool sampled_5 = false, sampled_end = false;
         p.on_step([&, sampled_5, sampled_end](double now) mutable {
