@@ -33,7 +33,7 @@ walkmate_add_module_tests(session MODULES bench)
 walkmate_add_test(test_reliability MODULES bench controller
   SOURCES reliability/probe_controller.cpp reliability/run_helpers.cpp reliability/test_faults.cpp
     reliability/test_solver_limit.cpp reliability/test_stop_behaviour.cpp reliability/test_blind_lead.cpp
-    reliability/test_atomic_state.cpp reliability/test_long_sessions.cpp
+    reliability/test_atomic_state.cpp reliability/test_long_sessions.cpp reliability/test_late_corridor.cpp
   TIMEOUT 900 LABELS reliability RUN_SERIAL)
 # Reproducers of what the fuzzers (fuzz/) found, replayed through the parsers they broke.
 file(GLOB regression_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.cpp")

@@ -79,6 +79,8 @@ void LocalClearanceMap::configure(const LocalClearanceConfig& config, const Foot
   hit_key_.assign(cells, kNoCell);
   hit_laser_.assign(cells, 0);
   first_seen_.assign(cells, kNever);
+  cleared_at_.assign(cells, kNever);
+  held_since_.assign(cells, kNever);
   mask_.assign(cells, 0);
   unmapped_mask_.assign(cells, 0);
   last_laser_stamp_.assign(static_cast<std::size_t>(kMaxLasers), kNever);
@@ -136,14 +138,24 @@ void LocalClearanceMap::mark_hit_cell(std::int64_t gx, std::int64_t gy, double s
     hit_key_[s] = k;  // the slot held a cell that has left the window (or nothing)
     hit_time_[s] = stamp;
     hit_laser_[s] = laser ? 1 : 0;
-    first_seen_[s] = stamp;
+    first_seen_[s] = held_since_[s] = stamp;
+    cleared_at_[s] = kNever;
   } else {
     // A hit cleared by a beam (-inf) or decayed starts afresh; otherwise the sources accumulate.
-    const bool fresh = hit_time_[s] == kNever || stamp - hit_time_[s] > config_.hit_lifetime_s;
+    // The hold (held_since_) survives a beam's pass that is hit again within kRehitGraceS.
+    const bool cleared = hit_time_[s] == kNever;
+    const bool fresh = cleared || stamp - hit_time_[s] > config_.hit_lifetime_s;
     hit_laser_[s] = static_cast<std::uint8_t>((fresh ? 0 : hit_laser_[s]) | (laser ? 1 : 0));
     if (fresh) first_seen_[s] = stamp;
+    if (fresh && !(cleared && stamp - cleared_at_[s] <= kRehitGraceS)) held_since_[s] = stamp;
     hit_time_[s] = std::max(hit_time_[s], stamp);
   }
+}
+
+void LocalClearanceMap::clear_hit(std::size_t s) noexcept {
+  // Only a live hit's pass is remembered: a decayed one has no hold left to keep.
+  if (hit_time_[s] != kNever && now_ - hit_time_[s] <= config_.hit_lifetime_s) cleared_at_[s] = now_;
+  hit_time_[s] = kNever;
 }
 
 void LocalClearanceMap::clear_ray(Vec2 from, Vec2 to) noexcept {
@@ -161,7 +173,7 @@ void LocalClearanceMap::clear_ray(Vec2 from, Vec2 to) noexcept {
   for (std::int64_t k = 0; k < max_steps && !(x == xe && y == ye); ++k) {
     if (x >= gx0_ && y >= gy0_ && x < gx0_ + n_ && y < gy0_ + n_) {
       const std::size_t s = slot_of(x, y);
-      if (hit_key_[s] == key_of(x, y)) hit_time_[s] = kNever;
+      if (hit_key_[s] == key_of(x, y)) clear_hit(s);
     }
     if (tx < ty) {
       tx += tdx;
@@ -434,7 +446,7 @@ void LocalClearanceMap::follow_world(double now, const Pose2& map_T_base) noexce
       mark_hit_cell(e.gx, e.gy, e.stamp, e.laser);
     } else if (!e.occupied) {
       const std::size_t s = slot_of(e.gx, e.gy);
-      if (hit_key_[s] == key_of(e.gx, e.gy)) hit_time_[s] = kNever;
+      if (hit_key_[s] == key_of(e.gx, e.gy)) clear_hit(s);
     }
   }
 }
@@ -564,7 +576,7 @@ SweepResult LocalClearanceMap::sweep_over(const std::vector<std::uint8_t>& mask,
   return clearance_detail::query_sweep(m, footprint_, map_T_base, direction, frame, std::min(max_distance_m, cap));
 }
 
-double LocalClearanceMap::unmapped_age(Vec2 p, double radius_m) const noexcept {
+double LocalClearanceMap::oldest_unmapped(const std::vector<double>& since, Vec2 p, double radius_m) const noexcept {
   if (!configured_ || !is_finite(p) || !(radius_m >= 0.0)) return 0.0;
   const std::int64_t cx = floor_cell((p.x - anchor_.x) / res_), cy = floor_cell((p.y - anchor_.y) / res_);
   const int r = std::min(n_ / 2, static_cast<int>(std::ceil(radius_m / res_)));
@@ -574,9 +586,17 @@ double LocalClearanceMap::unmapped_age(Vec2 p, double radius_m) const noexcept {
       if (gx < gx0_ || gy < gy0_ || gx >= gx0_ + n_ || gy >= gy0_ + n_) continue;
       const std::size_t s = slot_of(gx, gy);
       if (!laser_hit(s, gx, gy, config_.hit_lifetime_s) || prior_obstacle_cell(gx, gy)) continue;
-      oldest = std::min(oldest, first_seen_[s]);
+      oldest = std::min(oldest, since[s]);
     }
   return now_ - oldest;
+}
+
+double LocalClearanceMap::unmapped_age(Vec2 p, double radius_m) const noexcept {
+  return oldest_unmapped(first_seen_, p, radius_m);
+}
+
+double LocalClearanceMap::unmapped_held_s(Vec2 p, double radius_m) const noexcept {
+  return oldest_unmapped(held_since_, p, radius_m);
 }
 
 SweepResult LocalClearanceMap::sweep_unmapped(const Pose2& map_T_base, Vec2 direction, DirectionFrame frame,

@@ -8,7 +8,8 @@ IntentReading PushSource::read(const StepInput& in, const Pose2& /*map_T_base*/,
   const intent::IntentOutput& io = record_;
   IntentReading r;
   r.u_h = io.u_h;
-  r.pace_mps = io.u_h.speed();
+  r.walk = io.pushed_velocity;
+  r.pace_mps = norm(r.walk);
   r.latch_reset_asked = io.latch_reset_asked;
   r.push_force_n = io.push_magnitude;
   r.push_force = io.push_force;
@@ -27,7 +28,7 @@ IntentReading PushSource::read(const StepInput& in, const Pose2& /*map_T_base*/,
 bool PushSource::suggestion(const Corridor& corridor, const CorridorProjection* pr, const Pose2& map_T_base,
                             const IntentReading& reading, Twist2& u_c) const noexcept {
   u_c = pr != nullptr ? suggest(corridor, *pr, map_T_base, reading.pace_mps) : Twist2{};
-  return leads_along(u_c, reading.u_h);
+  return leads_along(u_c, Twist2{reading.walk.x, reading.walk.y, 0.0});
 }
 
 // Follow mode walks among people the tracker knows, also where the lasers do not see them
@@ -64,6 +65,7 @@ IntentReading FollowSource::read(const StepInput& in, const Pose2& map_T_base, b
   r.status = follower_.step(in.now, map_T_base, in.sensors, in.person, r.u_h);
   const FollowedPerson& target = follower_.target();
   r.followed = {target.track_id(), target.state() == TargetState::tracking, target.predicted_position(in.now)};
+  r.walk = r.u_h.linear();
   r.pace_mps = r.u_h.speed();
   // Waiting and searching are normal follow states with their own motion (slowing down, turning
   // to look, looking behind at the start): only a fault holds the base still.

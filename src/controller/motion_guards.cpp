@@ -92,16 +92,25 @@ bool stop_zone_holds(bool holding, const GuardScene& s, const Twist2& proposed) 
   return lane.hit && s.clearance.unmapped_age(lane.obstacle_point, kStopZoneObstacleRadiusM) < kAppearedS;
 }
 
+// How fast the base turns to look along a way round (rad/s): a slow turn, the person holding on.
+constexpr double kLookYawRate = 0.3;
+
 GuardOutcome guard_stop_zone(GuardScene& s, Twist2& proposed) noexcept {
   bool& holding = *s.way_blocked;
   // No pose, no lane. An obstacle that proved static becomes a way round where the corridor
   // leads round it (way_round.hpp).
-  holding = s.pose_ok && s.wants_motion && stop_zone_holds(holding, s, proposed) &&
-            !way_round_opens(s.clearance, s.config.planner, s.map_T_base, s.u_h, s.u_c, s.corridor_valid);
+  WayRound round;
+  holding = s.pose_ok && s.wants_motion && stop_zone_holds(holding, s, proposed);
+  if (holding) round = way_round(s.clearance, s.config.planner, s.map_T_base, s.u_h, s.u_c, s.corridor, s.projection);
+  if (round.kind == WayRound::opens) holding = false;
   if (!holding) return {};
   // The whole command: turning in place swung the lane off the person, and the base then crept
-  // round them.
+  // round them. Only to look along a way round past a static obstacle does it turn, in place.
   proposed = Twist2{};
+  if (round.kind == WayRound::unseen) {
+    const Vec2 look = s.map_T_base.inverse_transform(round.look);
+    proposed.omega = std::clamp(std::atan2(look.y, look.x), -kLookYawRate, kLookYawRate);
+  }
   return {true, ActiveConstraint::stop_zone, Status::way_blocked};
 }
 

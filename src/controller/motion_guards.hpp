@@ -23,6 +23,7 @@
 #include "walkmate/control/step_io.hpp"
 #include "walkmate/controller/controller_config.hpp"
 #include "walkmate/follow/follower.hpp"
+#include "walkmate/planning/corridor.hpp"
 
 namespace walkmate {
 
@@ -39,6 +40,8 @@ struct GuardScene {
   Twist2 u_h;               ///< what the person wants (base frame)
   Twist2 u_c;               ///< the corridor's suggestion (base frame)
   bool corridor_valid = false;
+  const Corridor* corridor = nullptr;  ///< the corridor u_c comes from, when it leads
+  CorridorProjection projection;       ///< the base's projection on it
   Twist2 last_command;      ///< what the base was sent last cycle (base frame)
   double clearance_m = 1e9; ///< d, as perception has it this cycle
   KeepOff wall;             ///< the nearest obstacle's hard limit, which giving way must not break

@@ -57,6 +57,8 @@ struct SharedController::Impl {
   FollowSource follow{follower, config.follower};
   IntentSource* source = &push;  // the mode's (configure())
   Corridor corridor;  // the step's copy of the newest corridor (fixed capacity)
+  CorridorProjection projection;  // the base's projection on it this cycle (when `projected`)
+  bool projected = false;
   LiveObstacles live; // the window's live obstacles for the planner (fixed capacity, no stack copy)
   StepMemory memory;
   double inline_planning_s = 0.0;  // inline_planning: this step's planning time (not the step's)
@@ -112,11 +114,11 @@ bool SharedController::Impl::corridor_suggestion(const StepInput& in, const Pose
     memory.last_inline_plan_s = in.now;
   }
   details.planner_status = planner.status();
+  projected = false;
   if (!planner.latest(corridor)) return false;
-  CorridorProjection pr;
-  const bool projects = project(corridor, map_T_base.position(), pr);
-  if (projects) carrot_map = carrot(corridor, pr).position();
-  return source->suggestion(corridor, projects ? &pr : nullptr, map_T_base, want, u_c);
+  projected = project(corridor, map_T_base.position(), projection);
+  if (projected) carrot_map = carrot(corridor, projection).position();
+  return source->suggestion(corridor, projected ? &projection : nullptr, map_T_base, want, u_c);
 }
 
 // R_c(d) |u - u_h|^2 + (1 - R_c(d)) |u - u_c|^2 + smoothing, under the hard limits and the
@@ -271,6 +273,8 @@ Status SharedController::step(const StepInput& in, StepOutput& out) noexcept {
                    want.u_h,
                    u_c,
                    corridor_valid,
+                   corridor_valid && m.projected ? &m.corridor : nullptr,
+                   m.projection,
                    m.memory.last_command,
                    d,
                    wall,

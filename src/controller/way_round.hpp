@@ -3,9 +3,12 @@
 // base for an unmapped obstacle that appeared in the lane ahead, for as long as the person
 // pushes toward it. A chair or box does not go away, so a person who keeps pushing at it was
 // held for minutes while the corridor already led round it. Once the obstacle in the pushed lane
-// has proved static (its hits held for kStaticObstacleS) and the corridor's suggestion leads
-// where the footprint's lane holds no unmapped obstacle, the hold lifts and the blend leads
-// round. Where the corridor offers no such lane the hold stays: `way_blocked`, for the therapist.
+// has proved static (its hits held for kStaticObstacleS, LocalClearanceMap::unmapped_held_s)
+// and the corridor leads round it through what the lasers see free, the hold lifts and the
+// blend leads round. The lane follows the corridor's path as far as the obstacle and a stopping
+// lane past it, and that stretch past the obstacle must lie in a laser's view: something that
+// fills the way from wall to wall shows the front laser only its middle, and the planner, which
+// knows only what was seen, led round its end through the front-left laser gap. Where the corridor offers no such lane the hold stays: `way_blocked`, for the therapist.
 // Something that moves again (a person walking on) is seen afresh and stops the base again.
 #include <algorithm>
 
@@ -13,6 +16,7 @@
 #include "walkmate/clearance/local_clearance_map.hpp"
 #include "walkmate/control/planner_config.hpp"
 #include "walkmate/core/geometry.hpp"
+#include "walkmate/planning/corridor.hpp"
 
 namespace walkmate {
 
@@ -31,10 +35,19 @@ inline double stop_zone_lane_m(const PlannerConfig& pc, double v) noexcept {
                          pc.limits.max_accel);
 }
 
-/// True when the hold of the stop zone (pushed along u_h, base frame) should lift for the
-/// corridor's suggestion u_c (base frame; corridor_valid false: there is none). noexcept and
-/// allocation-free (two footprint sweeps and an age look-up).
-bool way_round_opens(const LocalClearanceMap& clearance, const PlannerConfig& pc, const Pose2& map_T_base,
-                     const Twist2& u_h, const Twist2& u_c, bool corridor_valid) noexcept;
+/// What the way round is for a hold: none (the hold stays), opens (it lifts), or unseen: the
+/// corridor's way past the obstacle is clear of what was seen but lies outside the lasers' view;
+/// the base then turns in place toward `look` (map frame) so that the front laser sees it.
+struct WayRound {
+  enum Kind { none, opens, unseen };
+  Kind kind = none;
+  Vec2 look;
+};
+
+/// The way round for the hold of the stop zone (pushed along u_h, base frame) offered by the
+/// corridor (nullptr: there is none that leads) whose suggestion is u_c (base frame), the base
+/// projecting at pr on it. noexcept and allocation-free.
+WayRound way_round(const LocalClearanceMap& clearance, const PlannerConfig& pc, const Pose2& map_T_base,
+                   const Twist2& u_h, const Twist2& u_c, const Corridor* corridor, const CorridorProjection& pr) noexcept;
 
 }  // namespace walkmate

@@ -128,6 +128,7 @@ struct IntentEstimator::Impl final : detail::EventSink {
   void detect(double now, double magnitude) noexcept;
   void personalise(double dt, double magnitude) noexcept;
   Twist2 twist(const Vec2& force) const noexcept;
+  Vec2 pushed_velocity(const Vec2& force) const noexcept;
   double confidence(const PushEstimate& e, bool ready) const noexcept;
   IntentOutput update(double now, const JointSignals& js, const ContactSensors& cs) noexcept;
 };
@@ -478,6 +479,24 @@ Twist2 IntentEstimator::Impl::twist(const Vec2& force) const noexcept {
   return Twist2{u.vx * scale, u.vy * scale, u.omega * scale};
 }
 
+// The walk the push points to, as if east/west were translation: with east/west mapped to
+// rotation, u_h has no sideways part, yet a person pushing the robot's side still asks to walk
+// (a base turned across the way near a wall, where the compliance leaves the turn little
+// weight, stood under a 50 N push for minutes). The same dead band, backward option and gains
+// as twist(); within the speed limit, keeping the direction.
+Vec2 IntentEstimator::Impl::pushed_velocity(const Vec2& force) const noexcept {
+  const DetectionConfig& d = cfg.detection;
+  const double o = profile.reversed ? -1.0 : 1.0;
+  const auto dead = [&](double v) { return v > d.deadband ? v - d.deadband : (v < -d.deadband ? v + d.deadband : 0.0); };
+  double f_forward = dead(o * force.x);
+  if (!profile.backward) f_forward = std::max(0.0, f_forward);
+  const double g = (profile.adapt ? gain_scale : 1.0) * profile.speed_gain;
+  Vec2 v{o * g * f_forward, o * g * dead(o * force.y)};
+  const double sp = norm(v);
+  if (sp > cfg.limits.max_speed) v = v * (cfg.limits.max_speed / sp);
+  return v;
+}
+
 // Strength over the threshold, weighed by the agreement of the forward joints.
 double IntentEstimator::Impl::confidence(const PushEstimate& e, bool ready) const noexcept {
   const double h = cfg.detection.hysteresis;
@@ -535,6 +554,7 @@ IntentOutput IntentEstimator::Impl::update(double now, const JointSignals& js, c
   } else {
     out.status = Status::ok;
     out.u_h = u;
+    out.pushed_velocity = pushed_velocity(push.force);
   }
   current = nullptr;
   return out;

@@ -239,6 +239,39 @@ TEST(LocalClearanceMap, UnmappedSweepSeesOnlyWhatTheMapLacksAndOnlyWhileSeen) {
   EXPECT_NEAR(unknown_wall.unmapped_age(lane.obstacle_point, 0.15), 0.0, 1e-9);
 }
 
+// Range noise at an obstacle's edge: a beam reads past a hit once, then hits it again. The age
+// (has it just appeared?) starts afresh; the hold (has it stood there?) keeps its first sighting,
+// within kRehitGraceS; a longer gap starts the hold afresh too.
+TEST(LocalClearanceMap, ARangeFlickerKeepsTheHoldButNotTheAge) {
+  Room room;
+  const SensorLayout layout = pepper_sensor_layout();
+  const Pose2 p{0.0, 0.0, 0.0};
+  LocalClearanceMap m;
+  m.configure(no_sonar(), Footprint{}, layout, &room.prior);
+  double t = 0.1;
+  for (; t < 3.05; t += 0.15) ASSERT_EQ(m.update(t, p, simulate(room.world, layout, p, t)), Status::ok);
+  const SweepResult lane = m.sweep_unmapped(p, {1.0, 0.0}, DirectionFrame::base, 1.5);
+  ASSERT_TRUE(lane.hit);
+  ASSERT_GT(m.unmapped_held_s(lane.obstacle_point, 0.15), 2.5);
+  // One frame whose front beams all read 0.3 m past the wall (their hits cleared), then the wall.
+  const auto past = [&](double stamp) {
+    SensorFrame f = simulate(room.world, layout, p, stamp);
+    for (int b = 0; b < f.lasers[0].value.beam_count; ++b) f.lasers[0].value.ranges[static_cast<std::size_t>(b)] += 0.3f;
+    return f;
+  };
+  ASSERT_EQ(m.update(t, p, past(t)), Status::ok);
+  t += 0.15;
+  ASSERT_EQ(m.update(t, p, simulate(room.world, layout, p, t)), Status::ok);
+  EXPECT_LT(m.unmapped_age(lane.obstacle_point, 0.15), 0.2) << "the age says it reappeared";
+  EXPECT_GT(m.unmapped_held_s(lane.obstacle_point, 0.15), 2.5) << "the hold says it stood there";
+  // Cleared for longer than the grace: the hold starts afresh as well.
+  t += 0.15;
+  ASSERT_EQ(m.update(t, p, past(t)), Status::ok);
+  t += kRehitGraceS + 0.2;
+  ASSERT_EQ(m.update(t, p, simulate(room.world, layout, p, t)), Status::ok);
+  EXPECT_LT(m.unmapped_held_s(lane.obstacle_point, 0.15), 0.2);
+}
+
 // Obstacle cells of the window whose centre has this x (a wall column).
 int column_cells(const LocalClearanceMap& m, double x_centre) {
   int n = 0;

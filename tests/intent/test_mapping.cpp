@@ -81,6 +81,28 @@ TEST(IntentMapping, SidewaysPushTurnsByDefaultOrTranslatesWhenLateral) {
   EXPECT_NEAR(o.u_h.omega, 0.0, 1e-12);
 }
 
+// The walk a push asks for keeps its sideways part whichever way east/west maps: the corridor
+// leads at that pace (a push on the robot's side near a wall reads as a turn the compliance
+// gives little weight, and the base stood under it). Lateral mapping: it is u_h's own motion.
+TEST(IntentMapping, PushedVelocityKeepsTheSidewaysPartOfARotationPush) {
+  Harness rot;
+  IntentOutput o = settle(rot, {2.0, -14.0});  // nearly all to the robot's right
+  ASSERT_EQ(o.status, Status::ok);
+  EXPECT_LT(o.u_h.omega, -0.3);              // read as a clockwise turn
+  EXPECT_LT(std::fabs(o.u_h.vx), 0.05);      // with almost no walk in u_h
+  EXPECT_LT(o.pushed_velocity.y, -0.15);     // the walk it asks for: to the right
+  EXPECT_NEAR(std::atan2(o.pushed_velocity.y, o.pushed_velocity.x), std::atan2(o.push_force.y, o.push_force.x), 0.15);
+  rot.idle(1.0);
+  EXPECT_EQ(settle(rot, {0.0, 0.0}).pushed_velocity.x, 0.0);  // not pushing: no walk
+
+  PatientProfile p;
+  p.east_west = EastWest::lateral;
+  Harness lat(p);
+  o = settle(lat, {12.0, 10.0});
+  EXPECT_NEAR(o.pushed_velocity.x, o.u_h.vx, 1e-12);
+  EXPECT_NEAR(o.pushed_velocity.y, o.u_h.vy, 1e-12);
+}
+
 TEST(IntentMapping, ReversedForFrontShoulderPushing) {
   PatientProfile p;
   p.contact = ContactPoint::front_shoulders;

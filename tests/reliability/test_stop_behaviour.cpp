@@ -192,10 +192,12 @@ TEST(StopBehaviour, TrolleyLeftInTheWayStopsThenLeadsRound) {
   const ObstacleSpec& trolley = r.scenario.obstacles.front();
   double half_width = 0.0;
   for (const Vec2& v : r.config.footprint) half_width = std::max(half_width, std::fabs(v.y));
-  const auto in_path = [&](const sim::StepRecord& s) {
-    const Vec2 p = s.pose.inverse_transform(moving_position(trolley, s.t));
+  // The trolley in the lane ahead of `pose` at time t.
+  const auto in_lane = [&](const Pose2& pose, double t) {
+    const Vec2 p = pose.inverse_transform(moving_position(trolley, t));
     return p.x > 0.0 && std::fabs(p.y) < half_width + trolley.radius;
   };
+  const auto in_path = [&](const sim::StepRecord& s) { return in_lane(s.pose, s.t); };
   const auto speed = [](const sim::StepRecord& s) { return planar_speed(s.command); };
   const auto& st = r.log.steps;
   std::size_t k = 0;
@@ -219,7 +221,8 @@ TEST(StopBehaviour, TrolleyLeftInTheWayStopsThenLeadsRound) {
   EXPECT_GE(hold_s, kHoldAtLeastS) << "the stop must hold a while: it could be someone who walks on";
   EXPECT_LE(hold_s, kHoldAtMostS) << "a static obstacle must become a way round";
   EXPECT_GE(held_way_blocked, 0.9 * held_cycles) << "the hold says why";
-  EXPECT_TRUE(in_path(st[moving])) << "the robot moved on while the trolley still stood in the path";
+  // In the lane the base stopped for (it may have turned in place to look along the way round).
+  EXPECT_TRUE(in_lane(st[still].pose, st[moving].t)) << "the robot moved on while the trolley still stood in the path";
   EXPECT_TRUE(r.log.reached_goal) << "the corridor must lead round the trolley to the goal";
   EXPECT_EQ(r.log.collisions, 0);
   EXPECT_GT(r.metrics.min_clearance_m, 0.0);

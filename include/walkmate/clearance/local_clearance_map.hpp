@@ -84,6 +84,11 @@ struct LocalClearanceConfig {
 /// query range around the footprint: size_m / 2 >= query_range_m + footprint radius (0.3 m) + 1 cell.
 std::string check(const LocalClearanceConfig& config);
 
+/// A beam passing through a live hit clears it; a hit there again within this time (s) keeps the
+/// cell's hold (LocalClearanceMap::unmapped_held_s): range noise at an obstacle's edge flickers
+/// from frame to frame, and renewed every few seconds a standing trolley never counted as static.
+inline constexpr double kRehitGraceS = 0.5;
+
 class LocalClearanceMap {
  public:
   LocalClearanceMap();
@@ -123,6 +128,12 @@ class LocalClearanceMap {
   /// a beam). 0 when there is none. A person stepping in is seconds younger than a chair seen
   /// from afar. Allocation-free.
   double unmapped_age(Vec2 map_point, double radius_m) const noexcept;
+  /// The same, but a beam's pass hit again within kRehitGraceS does not break the hold: how long
+  /// something has stood there (whether it proved static), where unmapped_age() says whether it
+  /// just appeared. Allocation-free.
+  double unmapped_held_s(Vec2 map_point, double radius_m) const noexcept;
+  /// Whether a map point lies in a laser's field of view and range at the last update.
+  bool in_laser_view(Vec2 map_point) const noexcept { return seen_by_a_laser(map_point); }
   /// Window cells holding an unmapped obstacle after the last update.
   int unmapped_cells() const noexcept { return unmapped_count_; }
   double distance(Vec2 map_point) const noexcept { return field_.distance(map_point); }
@@ -162,6 +173,8 @@ class LocalClearanceMap {
   // A prior obstacle within `gap` cells (per axis) of the global cell, itself included.
   bool near_prior_obstacle(std::int64_t gx, std::int64_t gy, int gap) const noexcept;
   void clear_ray(Vec2 from, Vec2 to) noexcept;
+  void clear_hit(std::size_t slot) noexcept;  // a beam passed through the slot's hit
+  double oldest_unmapped(const std::vector<double>& since, Vec2 map_point, double radius_m) const noexcept;
   SweepResult sweep_over(const std::vector<std::uint8_t>& mask, const Pose2& map_T_base, Vec2 direction,
                          DirectionFrame frame, double max_distance_m) const noexcept;
   std::size_t slot_of(std::int64_t gx, std::int64_t gy) const noexcept;
@@ -188,6 +201,8 @@ class LocalClearanceMap {
   std::vector<std::int64_t> hit_key_;// per slot: which global cell the slot holds
   std::vector<std::uint8_t> hit_laser_;// per slot: a laser beam (not only a sonar / bumper) marked it
   std::vector<double> first_seen_;   // per slot: stamp of the first hit since the cell was last free
+  std::vector<double> cleared_at_;   // per slot: when a beam last passed through its live hit, or -inf
+  std::vector<double> held_since_;   // per slot: as first_seen_, kept over a pass re-hit within kRehitGraceS
   std::vector<std::uint8_t> mask_;   // window cells, row-major, row 0 = min y
   // The prior's part of the window, redone only when the window rolls to other cells: per window
   // cell the prior obstacle, and the Chebyshev distance (cells) to the nearest prior obstacle

@@ -48,6 +48,8 @@ struct IntentOutput {
   Status status = Status::not_configured;
   Twist2 u_h;                 ///< desired base twist (base frame), within the limits, zero when
                               ///< not pushing, locked or calibrating
+  Vec2 pushed_velocity;       ///< the walk the push points to (base frame, m/s), as if east/west
+                              ///< were translation; zero with u_h. u_h.linear() with east/west lateral
   double confidence = 0.0;    ///< 0..1: push strength over the threshold and joint agreement
   Vec2 push_force;            ///< estimated planar force at the contact, base frame (N)
   double push_magnitude = 0.0;///< |push_force| (N)
