@@ -59,6 +59,22 @@ GuardOutcome guard_turn_sweep(GuardScene& s, Twist2& proposed) noexcept {
   return {true, ActiveConstraint::clearance, Status::ok};
 }
 
+// Inside the stop distance the blend lets the base move only away from, or along, the nearest
+// point's plane; where that point is misjudged (a cylinder's curve, a person half in a laser
+// gap) the base slid on into what it was beside. Checked on the whole shell: a translation
+// whose pose half a second ahead is nearer than now is dropped; leaving stays allowed. Not in
+// follow mode, whose proxemic and approach guards move it round people (there it cost a walk).
+GuardOutcome guard_leave_only(GuardScene& s, Twist2& proposed) noexcept {
+  constexpr double kLeaveHorizonS = 0.5;
+  if (!s.pose_ok || !(s.clearance_m < s.config.planner.control.stop_distance_m)) return {};
+  if (!(norm(proposed.linear()) > 0.0)) return {};
+  const ClearanceResult ahead =
+      s.clearance.clearance(integrate(s.map_T_base, Twist2{proposed.vx, proposed.vy, 0.0}, kLeaveHorizonS));
+  if (ahead.beyond_range || !(ahead.distance < s.clearance_m)) return {};
+  proposed.vx = proposed.vy = 0.0;
+  return {true, ActiveConstraint::clearance, Status::ok};
+}
+
 // Where the base's back leads no laser sees: see blind_lead_limit.hpp.
 GuardOutcome guard_blind_lead(GuardScene& s, Twist2& proposed) noexcept {
   if (!s.pose_ok || !s.blended) return {};
@@ -101,7 +117,7 @@ GuardOutcome guard_stop_zone(GuardScene& s, Twist2& proposed) noexcept {
   // leads round it (way_round.hpp).
   WayRound round;
   holding = s.pose_ok && s.wants_motion && stop_zone_holds(holding, s, proposed);
-  if (holding) round = way_round(s.clearance, s.config.planner, s.map_T_base, s.u_h, s.u_c, s.corridor, s.projection);
+  if (holding) round = way_round(s.clearance, s.config.planner, s.map_T_base, s.clearance_m, s.u_h, s.u_c, s.corridor, s.projection);
   if (round.kind == WayRound::opens) holding = false;
   if (!holding) return {};
   // The whole command: turning in place swung the lane off the person, and the base then crept
@@ -110,6 +126,7 @@ GuardOutcome guard_stop_zone(GuardScene& s, Twist2& proposed) noexcept {
   if (round.kind == WayRound::unseen) {
     const Vec2 look = s.map_T_base.inverse_transform(round.look);
     proposed.omega = std::clamp(std::atan2(look.y, look.x), -kLookYawRate, kLookYawRate);
+    guard_turn_sweep(s, proposed);  // the look is a turn like any other: not into the stop distance
   }
   return {true, ActiveConstraint::stop_zone, Status::way_blocked};
 }
@@ -118,6 +135,7 @@ constexpr MotionGuard kMotionGuards[] = {
     {"proxemics", false, true, &StatusVotes::proxemics, guard_proxemics},
     {"approach", false, true, nullptr, guard_approach},
     {"turn sweep", true, true, nullptr, guard_turn_sweep},
+    {"leave only", true, false, nullptr, guard_leave_only},
     {"blind lead", true, false, &StatusVotes::blind_lead, guard_blind_lead},
     {"stop zone", true, false, &StatusVotes::stop_zone, guard_stop_zone},
 };

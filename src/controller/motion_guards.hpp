@@ -9,6 +9,9 @@
 //                                  shorter than its stopping zone
 //   turn sweep   assisted, follow  turning would swing the shell inside   drop the turn, keep the translation
 //                                  the stop distance within 0.5 s
+//   leave only   assisted          inside the stop distance, a            drop the translation
+//                                  translation brings the shell nearer
+//                                  within 0.5 s
 //   blind lead   assisted          the base's back leads where no laser   hold that component to what the
 //                                  sees                                   back sonar can stop for
 //   stop zone    assisted          an unmapped obstacle appears in the    stop until the lane clears, or

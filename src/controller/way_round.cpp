@@ -31,7 +31,8 @@ WayRound corridor_lane(const LocalClearanceMap& clearance, const Corridor& corri
 }  // namespace
 
 WayRound way_round(const LocalClearanceMap& clearance, const PlannerConfig& pc, const Pose2& map_T_base,
-                   const Twist2& u_h, const Twist2& u_c, const Corridor* corridor, const CorridorProjection& pr) noexcept {
+                   double clearance_m, const Twist2& u_h, const Twist2& u_c, const Corridor* corridor,
+                   const CorridorProjection& pr) noexcept {
   if (corridor == nullptr || corridor->size < 2 || !(norm(u_c.linear()) > 1e-3) || !(norm(u_h.linear()) > 1e-3)) return {};
   // A corridor that turns back on the push is a detour the person did not ask for, not a way round.
   if (dot(u_c.linear(), u_h.linear()) <= 0.0) return {};
@@ -40,8 +41,7 @@ WayRound way_round(const LocalClearanceMap& clearance, const PlannerConfig& pc, 
   if (!pushed.hit || clearance.unmapped_held_s(pushed.obstacle_point, kStopZoneObstacleRadiusM) < kStaticObstacleS) return {};
   // Inside the stop distance the blend's rules for leaving move the base, not a way round:
   // squeezed against a person who stood, the base was led along them into a touch.
-  const ClearanceResult here = clearance.clearance(map_T_base);
-  if (!here.beyond_range && here.distance < pc.control.stop_distance_m) return {};
+  if (clearance_m < pc.control.stop_distance_m) return {};
   const double to_obstacle = norm(pushed.obstacle_point - map_T_base.position());
   return corridor_lane(clearance, *corridor, pr, map_T_base, to_obstacle + stop_zone_lane_m(pc, norm(u_c.linear())),
                        to_obstacle);

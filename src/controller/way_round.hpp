@@ -46,8 +46,10 @@ struct WayRound {
 
 /// The way round for the hold of the stop zone (pushed along u_h, base frame) offered by the
 /// corridor (nullptr: there is none that leads) whose suggestion is u_c (base frame), the base
-/// projecting at pr on it. noexcept and allocation-free.
+/// projecting at pr on it, its footprint clearance_m from the nearest obstacle. noexcept and
+/// allocation-free.
 WayRound way_round(const LocalClearanceMap& clearance, const PlannerConfig& pc, const Pose2& map_T_base,
-                   const Twist2& u_h, const Twist2& u_c, const Corridor* corridor, const CorridorProjection& pr) noexcept;
+                   double clearance_m, const Twist2& u_h, const Twist2& u_c, const Corridor* corridor,
+                   const CorridorProjection& pr) noexcept;
 
 }  // namespace walkmate

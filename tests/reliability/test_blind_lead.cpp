@@ -2,7 +2,9 @@
 // pushes the front shoulders, the base's back leads, and a box not in the robot's map stands on
 // the route behind it (maps/scenarios/care_home_front_shoulders_box_behind.yaml). Only the back
 // sonar sees it. With the blind-lead limit the base stops short of the box and says why
-// (blind_way_blocked); without it (blind_lead_reaction_s = 0) it crept into the box.
+// (blind_way_blocked); without it (blind_lead_reaction_s = 0) it crept into the box, until the
+// leave-only guard (inside the stop distance no motion that brings the shell nearer) came as a
+// second line: now it stops without saying why.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -55,7 +57,10 @@ TEST(BlindLead, ReversedWalkStopsShortOfABoxOnlyTheBackSonarSees) {
   EXPECT_GT(with.metrics.min_clearance_m, 0.0);
   EXPECT_GT(steps_with(with, Status::blind_way_blocked), 0) << "the therapist must be told why the robot stands";
   EXPECT_LE(with.metrics.max_speed_mps, s.limits.max_speed + 1e-9);
-  EXPECT_GT(without.log.collisions, 0) << "the scenario must need the limit: without it the base crept into the box";
+  // Without the limit the leave-only guard still keeps the base off the box, but the therapist
+  // is not told why it stands: the limit is what says so.
+  EXPECT_EQ(without.log.collisions, 0) << "the leave-only guard is the second line";
+  EXPECT_EQ(steps_with(without, Status::blind_way_blocked), 0);
   // The same configuration through the test's factory, to show it is the limit that differs.
   const ProbedRun same = run_probed(s, "", {}, reversed_blend(ControlLoopConfig{}.blind_lead_reaction_s));
   EXPECT_EQ(same.log.collisions, 0);
