@@ -1,15 +1,16 @@
 #pragma once
 // When the stop zone's hold becomes a way round (issue #22, class 2). The stop zone holds the
 // base for an unmapped obstacle that appeared in the lane ahead, for as long as the person
-// pushes toward it. A chair or box does not go away, so a person who keeps pushing at it was
-// held for minutes while the corridor already led round it. Once the obstacle in the pushed lane
-// has proved static (its hits held for kStaticObstacleS, LocalClearanceMap::unmapped_held_s)
-// and the corridor leads round it through what the lasers see free, the hold lifts and the
-// blend leads round. The lane follows the corridor's path as far as the obstacle and a stopping
-// lane past it, and that stretch past the obstacle must lie in a laser's view: something that
-// fills the way from wall to wall shows the front laser only its middle, and the planner, which
-// knows only what was seen, led round its end through the front-left laser gap. Where the corridor offers no such lane the hold stays: `way_blocked`, for the therapist.
-// Something that moves again (a person walking on) is seen afresh and stops the base again.
+// pushes toward it. A chair or box does not go away, so the hold lifts once the obstacle in the
+// pushed lane has proved static (its hits held kStaticObstacleS, LocalClearanceMap::
+// unmapped_held_s) and the corridor leads round it: the footprint's lane along the corridor's
+// path, as far as the obstacle and a stopping lane past it, holds no unmapped obstacle, and that
+// stretch past the obstacle lies in a laser's view. The planner knows only what was seen; round
+// the end of something that fills the way it would lead through a laser gap. Where the stretch
+// lies out of view the base turns in place to look. From inside the stop distance there is no
+// way round (the blend's rules for leaving move the base), and where the corridor offers no lane
+// the hold stays: `way_blocked`, for the therapist. Something that moves again (a person
+// walking on) is seen afresh and stops the base again.
 #include <algorithm>
 
 #include "controller/approach_limit.hpp"

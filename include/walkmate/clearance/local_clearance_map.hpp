@@ -86,7 +86,7 @@ std::string check(const LocalClearanceConfig& config);
 
 /// A beam passing through a live hit clears it; a hit there again within this time (s) keeps the
 /// cell's hold (LocalClearanceMap::unmapped_held_s): range noise at an obstacle's edge flickers
-/// from frame to frame, and renewed every few seconds a standing trolley never counted as static.
+/// from frame to frame, and a standing obstacle must still count as standing.
 inline constexpr double kRehitGraceS = 0.5;
 
 class LocalClearanceMap {
