@@ -77,6 +77,15 @@ std::unique_ptr<Controller> shared_controller(const ControllerSetup& setup, cons
   return c;
 }
 
+// A row of the blend with some options changed.
+ControllerFactory blend_with(void (*change)(SharedControllerConfig&)) {
+  return [change](const ControllerSetup& s) {
+    SharedControllerConfig config = blend_config(s);
+    change(config);
+    return shared_controller(s, config);
+  };
+}
+
 struct Entry {
   std::string name;
   ControllerFactory make;
@@ -86,50 +95,22 @@ const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       {"blend", [](const ControllerSetup& s) { return shared_controller(s, blend_config(s)); }},
       // The blend's two solvers side by side (blend: the configured default).
-      {"blend_exact",
-       [](const ControllerSetup& s) {
-         SharedControllerConfig config = blend_config(s);
-         config.blend.solver = BlendSolver::exact;
-         return shared_controller(s, config);
-       }},
-      {"blend_slsqp",
-       [](const ControllerSetup& s) {
-         SharedControllerConfig config = blend_config(s);
-         config.blend.solver = BlendSolver::slsqp;
-         return shared_controller(s, config);
-       }},
-      {"blend_threaded",
-       // The robot's configuration: the planner on its own thread, the step never blocks nor
-       // allocates. Runs differ with the machine's load (the simulation outpaces the wall clock).
-       [](const ControllerSetup& s) {
-         SharedControllerConfig config = blend_config(s);
-         config.inline_planning = false;
-         return shared_controller(s, config);
-       }},
-      {"blend_late_corridor",
-       // The blend row with a planner that answers every 5 s of step time, as one starved of CPU
-       // does (the threaded row at sixty times real time): the loop must walk on a late corridor.
-       [](const ControllerSetup& s) {
-         SharedControllerConfig config = blend_config(s);
-         config.inline_planning_period_s = 5.0;
-         return shared_controller(s, config);
-       }},
-      {"blend_octomap",
-       // The blend row with the window following the OctoMap world model (local_clearance.world_model).
-       [](const ControllerSetup& s) {
-         SharedControllerConfig config = blend_config(s);
-         config.clearance.world_model = WorldModel::octomap;
-         return shared_controller(s, config);
-       }},
-      {"blend_octomap_slsqp",
-       // The design's whole pipeline: the OctoMap world model and the SLSQP blend with the
-       // rotation-aware rule (both options; the defaults did better on the campaigns).
-       [](const ControllerSetup& s) {
-         SharedControllerConfig config = blend_config(s);
-         config.clearance.world_model = WorldModel::octomap;
-         config.blend.solver = BlendSolver::slsqp;
-         return shared_controller(s, config);
-       }},
+      {"blend_exact", blend_with([](SharedControllerConfig& c) { c.blend.solver = BlendSolver::exact; })},
+      {"blend_slsqp", blend_with([](SharedControllerConfig& c) { c.blend.solver = BlendSolver::slsqp; })},
+      // The robot's configuration: the planner on its own thread, the step never blocks nor
+      // allocates. Runs differ with the machine's load (the simulation outpaces the wall clock).
+      {"blend_threaded", blend_with([](SharedControllerConfig& c) { c.inline_planning = false; })},
+      // A planner that answers every 5 s of step time, as one starved of CPU does (the threaded
+      // row at sixty times real time): the loop must walk on a late corridor.
+      {"blend_late_corridor", blend_with([](SharedControllerConfig& c) { c.inline_planning_period_s = 5.0; })},
+      // The window following the OctoMap world model (local_clearance.world_model).
+      {"blend_octomap", blend_with([](SharedControllerConfig& c) { c.clearance.world_model = WorldModel::octomap; })},
+      // The design's whole pipeline: the OctoMap world model and the SLSQP blend with the
+      // rotation-aware rule (both options; the defaults did better on the campaigns).
+      {"blend_octomap_slsqp", blend_with([](SharedControllerConfig& c) {
+         c.clearance.world_model = WorldModel::octomap;
+         c.blend.solver = BlendSolver::slsqp;
+       })},
       {"non_assisted",
        [](const ControllerSetup& s) {
          auto c = std::make_unique<NonAssistedController>();

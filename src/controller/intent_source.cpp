@@ -9,7 +9,6 @@ IntentReading PushSource::read(const StepInput& in, const Pose2& /*map_T_base*/,
   IntentReading r;
   r.u_h = io.u_h;
   r.walk = io.pushed_velocity;
-  r.pace_mps = norm(r.walk);
   r.latch_reset_asked = io.latch_reset_asked;
   r.push_force_n = io.push_magnitude;
   r.push_force = io.push_force;
@@ -27,7 +26,7 @@ IntentReading PushSource::read(const StepInput& in, const Pose2& /*map_T_base*/,
 
 bool PushSource::suggestion(const Corridor& corridor, const CorridorProjection* pr, const Pose2& map_T_base,
                             const IntentReading& reading, Twist2& u_c) const noexcept {
-  u_c = pr != nullptr ? suggest(corridor, *pr, map_T_base, reading.pace_mps) : Twist2{};
+  u_c = pr != nullptr ? suggest(corridor, *pr, map_T_base, norm(reading.walk)) : Twist2{};
   return leads_along(u_c, Twist2{reading.walk.x, reading.walk.y, 0.0});
 }
 
@@ -66,7 +65,6 @@ IntentReading FollowSource::read(const StepInput& in, const Pose2& map_T_base, b
   const FollowedPerson& target = follower_.target();
   r.followed = {target.track_id(), target.state() == TargetState::tracking, target.predicted_position(in.now)};
   r.walk = r.u_h.linear();
-  r.pace_mps = r.u_h.speed();
   // Waiting and searching are normal follow states with their own motion (slowing down, turning
   // to look, looking behind at the start): only a fault holds the base still.
   r.wants_motion = is_ok(r.status);

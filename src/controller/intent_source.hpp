@@ -15,7 +15,6 @@ struct IntentReading {
   Twist2 u_h;                   ///< the wanted motion, base frame
   Vec2 walk;                    ///< the walk the person asks for (base frame, m/s): the corridor
                                 ///< leads only within 90 deg of it, at its speed
-  double pace_mps = 0.0;        ///< the speed the corridor's suggestion moves at
   Status status = Status::ok;   ///< ok, a normal state (idle, locked, waiting, searching) or a fault
   bool wants_motion = true;     ///< false: the base decelerates to a stop
   bool wants_corridor = true;   ///< the planner is asked for a corridor this cycle

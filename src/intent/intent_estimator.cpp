@@ -127,6 +127,12 @@ struct IntentEstimator::Impl final : detail::EventSink {
                              IntentOutput& out) noexcept;
   void detect(double now, double magnitude) noexcept;
   void personalise(double dt, double magnitude) noexcept;
+  struct PersonPush {
+    double o = 1.0;        // +1, or -1 for the front shoulders
+    double forward = 0.0, left = 0.0;  // N, person frame, after the dead band
+    double gain = 1.0;     // the personal gain scale
+  };
+  PersonPush person_push(const Vec2& force) const noexcept;
   Twist2 twist(const Vec2& force) const noexcept;
   Vec2 pushed_velocity(const Vec2& force) const noexcept;
   double confidence(const PushEstimate& e, bool ready) const noexcept;
@@ -454,17 +460,25 @@ void IntentEstimator::Impl::personalise(double dt, double magnitude) noexcept {
   gain_scale = personal_gain_target();
 }
 
-// The patient's mapping (section 5): the push in the person's frame (reversed for the front
-// shoulders), the dead band, backward and east/west options, gains; scaled to the limits
-// keeping the direction.
-Twist2 IntentEstimator::Impl::twist(const Vec2& force) const noexcept {
+// The push in the person's frame (reversed for the front shoulders): forward and left after
+// the dead band, forward without its backward part unless backward is on; the personal gain.
+IntentEstimator::Impl::PersonPush IntentEstimator::Impl::person_push(const Vec2& force) const noexcept {
   const DetectionConfig& d = cfg.detection;
-  const double o = profile.reversed ? -1.0 : 1.0;
+  PersonPush p;
+  p.o = profile.reversed ? -1.0 : 1.0;
   const auto dead = [&](double v) { return v > d.deadband ? v - d.deadband : (v < -d.deadband ? v + d.deadband : 0.0); };
-  double f_forward = dead(o * force.x);  // person frame: forward
-  const double f_left = dead(o * force.y);
-  if (!profile.backward) f_forward = std::max(0.0, f_forward);
-  const double g = profile.adapt ? gain_scale : 1.0;
+  p.forward = dead(p.o * force.x);
+  p.left = dead(p.o * force.y);
+  if (!profile.backward) p.forward = std::max(0.0, p.forward);
+  p.gain = profile.adapt ? gain_scale : 1.0;
+  return p;
+}
+
+// The patient's mapping (section 5): the person-frame push, east/west option, gains; scaled to
+// the limits keeping the direction.
+Twist2 IntentEstimator::Impl::twist(const Vec2& force) const noexcept {
+  const PersonPush p = person_push(force);
+  const double o = p.o, f_forward = p.forward, f_left = p.left, g = p.gain;
   Twist2 u;
   u.vx = o * profile.speed_gain * g * f_forward;
   if (profile.east_west == EastWest::rotation) {
@@ -480,18 +494,12 @@ Twist2 IntentEstimator::Impl::twist(const Vec2& force) const noexcept {
 }
 
 // The walk the push points to, as if east/west were translation: with east/west mapped to
-// rotation, u_h has no sideways part, yet a person pushing the robot's side still asks to walk
-// (a base turned across the way near a wall, where the compliance leaves the turn little
-// weight, stood under a 50 N push for minutes). The same dead band, backward option and gains
-// as twist(); within the speed limit, keeping the direction.
+// rotation, u_h has no sideways part, yet a person pushing the robot's side still asks to walk.
+// Within the speed limit, keeping the direction.
 Vec2 IntentEstimator::Impl::pushed_velocity(const Vec2& force) const noexcept {
-  const DetectionConfig& d = cfg.detection;
-  const double o = profile.reversed ? -1.0 : 1.0;
-  const auto dead = [&](double v) { return v > d.deadband ? v - d.deadband : (v < -d.deadband ? v + d.deadband : 0.0); };
-  double f_forward = dead(o * force.x);
-  if (!profile.backward) f_forward = std::max(0.0, f_forward);
-  const double g = (profile.adapt ? gain_scale : 1.0) * profile.speed_gain;
-  Vec2 v{o * g * f_forward, o * g * dead(o * force.y)};
+  const PersonPush p = person_push(force);
+  const double g = p.gain * profile.speed_gain;
+  Vec2 v{p.o * g * p.forward, p.o * g * p.left};
   const double sp = norm(v);
   if (sp > cfg.limits.max_speed) v = v * (cfg.limits.max_speed / sp);
   return v;
